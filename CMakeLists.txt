@@ -43,6 +43,7 @@ add_library(carbody_core
   src/post/mass_properties.cpp
   src/post/modal_quantities.cpp
   src/post/mode_labels.cpp
+  src/io/atomic_file.cpp  # used by every module that writes files (io, dva, ride, pipeline)
 )
 add_library(carbody::core ALIAS carbody_core)
 target_include_directories(carbody_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -78,7 +79,6 @@ target_link_libraries(carbody_solver PUBLIC carbody_core Spectra::Spectra SuiteS
 add_library(carbody_io
   src/io/gmsh_reader.cpp
   src/io/model_file.cpp
-  src/io/atomic_file.cpp
   src/io/modal_output.cpp
   src/io/vtk_writer.cpp
   src/io/deck_common.cpp
@@ -119,9 +119,9 @@ add_library(carbody::ride ALIAS carbody_ride)
 target_link_libraries(carbody_ride PUBLIC carbody_dva carbody_core PRIVATE yaml-cpp carbody_warnings)
 
 # --- pipeline + CLI --------------------------------------------------------------------------------
-add_library(carbody_pipeline src/pipeline/solve_pipeline.cpp)
+add_library(carbody_pipeline src/pipeline/solve_pipeline.cpp src/pipeline/fe_dva.cpp)
 add_library(carbody::pipeline ALIAS carbody_pipeline)
-target_link_libraries(carbody_pipeline PUBLIC carbody_io carbody_solver carbody_quality carbody_dva carbody_ride PRIVATE carbody_warnings)
+target_link_libraries(carbody_pipeline PUBLIC carbody_io carbody_solver carbody_quality carbody_dva carbody_ride PRIVATE yaml-cpp nlohmann_json::nlohmann_json carbody_warnings)
 
 add_executable(carbody src/app/main.cpp)
 target_link_libraries(carbody PRIVATE carbody_pipeline carbody_mesh_gen CLI11::CLI11 carbody_warnings)

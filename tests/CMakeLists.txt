@@ -52,3 +52,7 @@ carbody_add_gtest(test_dva LABEL unit
 carbody_add_gtest(test_ride LABEL unit
   SOURCES unit/ride/test_ride.cpp
   LIBS carbody::ride)
+
+carbody_add_gtest(test_dva_fe LABEL regression
+  SOURCES regression/test_dva_fe.cpp
+  LIBS carbody::pipeline)

@@ -2,6 +2,7 @@
 // (0 ok, 2 bad input, 3 numerical failure).
 #include <carbody/core/error.hpp>
 #include <carbody/dva/dva_pipeline.hpp>
+#include <carbody/pipeline/fe_dva.hpp>
 #include <carbody/mesh/coach_generator.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <carbody/ride/ride_indices.hpp>
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
 
   carbody::dva::DvaOptions dva;
   CLI::App* dva_command = app.add_subcommand("dva", "equipment as dynamic vibration absorbers: optimum mounts, coupled modes, studies");
-  dva_command->add_option("input", dva.input_path, "vehicle file (.yaml with carbody:); FE model files: not yet")->required();
+  dva_command->add_option("input", dva.input_path, "vehicle file (.yaml with carbody: the analytic beam) or model file (mesh:, or .inp/.bdf: FE route)")->required();
   dva_command->add_option("--out", dva.out_dir, "output directory (dva.csv, dva_modes.csv, dva.json, study_*.csv)");
   dva_command->add_flag("--study", dva.study, "parameter studies of one item: mass, suspension frequency, damping, position, FRF");
   dva_command->add_option("--study-item", dva.study_item, "item the studies vary (default: the heaviest)");
@@ -43,6 +44,8 @@ int main(int argc, char** argv) {
   dva_command->add_option("--force-at", dva.force_position, "FRF force point x from the car-body end [m] (default L/2)");
   dva_command->add_option("--response-at", dva.response_position, "FRF response point x [m] (default L/2)");
   dva_command->add_flag("-q,--quiet", dva.quiet, "no table on stdout");
+  dva_command->add_option("--mode", dva.mode, "FE route: bare-body mode to tune to (1-based; default: the first vertical bending)");
+  dva_command->add_option("--direction", dva.direction, "FE route: mount axis x, y or z (default z)")->check(CLI::IsMember({"x", "y", "z"}));
 
   carbody::CoachGeneratorOptions coach;
   std::string coach_params = "meshes/icf_coach/coach_params.yaml";
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
     if (*solve_command) return carbody::run_solve(solve);
     if (*quality_command) return carbody::run_quality(quality);
     if (*ride_command) return carbody::ride::run_ride(ride);
-    if (*dva_command) return carbody::dva::run_dva(dva);
+    if (*dva_command) return carbody::dva::run_dva_job(dva);
     if (*coach_command) {
       if (*coach_size_option) coach.element_size = coach_size;
       coach.parameters_reference = coach_params;

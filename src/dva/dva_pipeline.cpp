@@ -2,10 +2,9 @@
 #include <carbody/core/types.hpp>
 #include <carbody/dva/dva_pipeline.hpp>
 #include <carbody/dva/dva_study.hpp>
+#include <carbody/io/atomic_file.hpp>
 
 #include <nlohmann/json.hpp>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,24 +19,6 @@ namespace carbody::dva {
 
 namespace {
 
-/// Content goes to `path.tmp.<pid>` and is renamed over `path` once complete (as io/atomic_file).
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary);
-    if (!out) throw NumericalError(path + ": cannot open for writing");
-    write(out);
-    out.flush();
-    if (!out) throw NumericalError(path + ": write failed (disk full?)");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw NumericalError(path + ": cannot rename the temporary file: " + error.message());
-  }
-}
-
 /// Numbers for CSV: round-trip precision, "nan" where a value does not apply.
 std::string number(double value) {
   if (std::isnan(value)) return "nan";
@@ -47,7 +28,7 @@ std::string number(double value) {
 }
 
 void write_table(const std::string& path, const NumericTable& table) {
-  write_atomically(path, [&](std::ostream& out) {
+  write_file_atomically(path, [&](std::ostream& out) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) out << (c ? "," : "") << table.columns[c];
     out << "\n";
     for (const auto& row : table.rows) {
@@ -141,7 +122,7 @@ void print_report(const VehicleFile& vehicle, const DvaReport& report, std::ostr
 
 void write_outputs(const std::string& dir, const VehicleFile& vehicle, const DvaReport& report) {
   const FreeFreeBeam& beam = report.beam;
-  write_atomically(dir + "/dva.csv", [&](std::ostream& out) {
+  write_file_atomically(dir + "/dva.csv", [&](std::ostream& out) {
     out << "name,mass,position,mass_ratio,shape_value,effective_ratio,f_opt_hz,zeta_opt,k_opt,c_opt,"
            "n_mounts,k_opt_per_mount,c_opt_per_mount,f_low_hz,f_high_hz\n";
     for (std::size_t k = 0; k < report.designs.size(); ++k) {
@@ -153,7 +134,7 @@ void write_outputs(const std::string& dir, const VehicleFile& vehicle, const Dva
           << number(report.item_branches[k].first) << "," << number(report.item_branches[k].second) << "\n";
     }
   });
-  write_atomically(dir + "/dva_modes.csv", [&](std::ostream& out) {
+  write_file_atomically(dir + "/dva_modes.csv", [&](std::ostream& out) {
     out << "configuration,mode,frequency_hz,dominant,body_share\n";
     for (const auto& config : report.configurations) {
       for (std::size_t i = 0; i < config.modes.frequency_hz.size(); ++i) {
@@ -202,7 +183,7 @@ void write_outputs(const std::string& dir, const VehicleFile& vehicle, const Dva
   nlohmann::json configurations = nlohmann::json::object();
   for (const auto& config : report.configurations) configurations[config.configuration] = config.modes.frequency_hz;
   summary["coupled_frequencies_hz"] = configurations;
-  write_atomically(dir + "/dva.json", [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+  write_file_atomically(dir + "/dva.json", [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
 }
 
 const EquipmentInput& study_item(const VehicleFile& vehicle, const std::string& name) {
@@ -253,8 +234,7 @@ DvaReport analyse_vehicle(const VehicleFile& vehicle, bool rigid_modes, int bend
 int run_dva(const DvaOptions& options) {
   const DvaInputKind kind = classify_dva_input(options.input_path);
   CARBODY_REQUIRE(kind != DvaInputKind::Model,
-                  options.input_path << ": FE route: not yet wired (this is a carbody model file; `carbody dva` reads "
-                                        "vehicle files with a carbody: section for now)");
+                  options.input_path << ": a carbody model file: the FE route is run_fe_dva (pipeline/fe_dva.hpp)");
   CARBODY_REQUIRE(kind == DvaInputKind::Vehicle,
                   options.input_path << ":1: neither a vehicle file (top-level carbody:) nor a model file (mesh:)");
   CARBODY_REQUIRE(options.bending_modes >= 1 && options.bending_modes <= 50,
@@ -305,7 +285,7 @@ int run_dva(const DvaOptions& options) {
                                   {"force_position", study.force_position},
                                   {"response_position", study.response_position},
                                   {"amplification", "|w(x_response)/F(x_force)| * EI*beta1^4*L (dimensionless)"}};
-    write_atomically(options.out_dir + "/study.json", [&](std::ostream& out) { out << about.dump(2) << "\n"; });
+    write_file_atomically(options.out_dir + "/study.json", [&](std::ostream& out) { out << about.dump(2) << "\n"; });
     if (!options.quiet) {
       std::cout << "\n  parameter studies for item " << study.item_name << " alone on the bare body (FRF: force at x = "
                 << format("%.3f", study.force_position) << " m, response at x = " << format("%.3f", study.response_position)

@@ -70,7 +70,7 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   json inertia = json::array();
   for (int r = 0; r < 3; ++r) inertia.push_back({o.mass.inertia(r, 0), o.mass.inertia(r, 1), o.mass.inertia(r, 2)});
   j["inertia_tensor"] = inertia;
-  j["mass_scheme"] = o.mass_scheme == MassScheme::Lumped ? "lumped" : "consistent";
+  j["mass_scheme"] = mass_scheme_name(o.mass_scheme);
   j["n_nodes"] = o.n_nodes;
   j["n_dofs"] = o.n_equations;
   j["n_fixed_dofs"] = o.n_fixed_dofs;

@@ -211,9 +211,11 @@ Model read_model_file(const std::string& path) {
       model.analysis.node_tolerance = reader.number(a, "node_tolerance", "analysis", model.analysis.node_tolerance);
       if (a["mass"]) {
         const std::string scheme = reader.text(a["mass"], "analysis.mass");
-        CARBODY_REQUIRE(scheme == "consistent" || scheme == "lumped",
-                        reader.where(a["mass"]) << ": analysis.mass must be consistent or lumped");
-        model.analysis.mass = scheme == "lumped" ? MassScheme::Lumped : MassScheme::Consistent;
+        CARBODY_REQUIRE(scheme == "consistent" || scheme == "lumped" || scheme == "averaged",
+                        reader.where(a["mass"]) << ": analysis.mass must be consistent, lumped or averaged");
+        model.analysis.mass = scheme == "lumped"     ? MassScheme::Lumped
+                              : scheme == "averaged" ? MassScheme::Averaged
+                                                     : MassScheme::Consistent;
       }
     }
 

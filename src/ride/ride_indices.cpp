@@ -1,4 +1,5 @@
 // Track spectra, Sperling and EN 12299 indices, the speed sweep and `carbody ride` (RIDE.md).
+#include <carbody/io/atomic_file.hpp>
 #include <carbody/ride/ride_indices.hpp>
 
 #include <carbody/core/error.hpp>
@@ -171,24 +172,23 @@ int run_ride(const RideOptions& options) {
 
   std::filesystem::create_directories(options.out_dir);
   const std::string csv_path = (std::filesystem::path(options.out_dir) / "ride.csv").string();
-  std::ofstream csv(csv_path);
-  CARBODY_REQUIRE(csv.good(), csv_path << ": cannot write (check --out)");
-  csv << "speed_kmh,position,rms_acceleration,wz,n_mv\n" << std::setprecision(8);
-  for (const auto& point : sweep.points)
-    csv << point.speed_kmh << ',' << point.position << ',' << point.rms_acceleration << ',' << point.wz << ','
-        << point.n_mv << '\n';
-
+  write_file_atomically(csv_path, [&](std::ostream& csv) {
+    csv << "speed_kmh,position,rms_acceleration,wz,n_mv\n" << std::setprecision(8);
+    for (const auto& point : sweep.points)
+      csv << point.speed_kmh << ',' << point.position << ',' << point.rms_acceleration << ',' << point.wz << ','
+          << point.n_mv << '\n';
+  });
   const std::string psd_path = (std::filesystem::path(options.out_dir) / "ride_psd.csv").string();
-  std::ofstream psd(psd_path);
-  CARBODY_REQUIRE(psd.good(), psd_path << ": cannot write (check --out)");
-  psd << "frequency_hz";
-  for (const auto& point : sweep.points) psd << ',' << point.position << '_' << point.speed_kmh << "kmh";
-  psd << '\n' << std::setprecision(8);
-  for (std::size_t i = 0; i < sweep.frequencies.size(); ++i) {
-    psd << sweep.frequencies[i];
-    for (const auto& point : sweep.points) psd << ',' << point.psd[i];
-    psd << '\n';
-  }
+  write_file_atomically(psd_path, [&](std::ostream& psd) {
+    psd << "frequency_hz";
+    for (const auto& point : sweep.points) psd << ',' << point.position << '_' << point.speed_kmh << "kmh";
+    psd << '\n' << std::setprecision(8);
+    for (std::size_t i = 0; i < sweep.frequencies.size(); ++i) {
+      psd << sweep.frequencies[i];
+      for (const auto& point : sweep.points) psd << ',' << point.psd[i];
+      psd << '\n';
+    }
+  });
 
   if (!options.quiet) {
     std::cout << "ride: " << vehicle.path << ", track " << vehicle.track.spectrum << ", " << model.n_bending

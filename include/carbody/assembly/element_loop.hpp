@@ -66,6 +66,15 @@ inline ElementMatrices<2> beam3d_with_end_conditions(const Vec3& x1, const Vec3&
   return e;
 }
 
+/// `kernel(scheme)` for Consistent or Lumped; for Averaged, both and M = ½(M_c + M_l) (types.hpp).
+template <typename Kernel>
+auto with_mass_scheme(MassScheme scheme, Kernel&& kernel) {
+  if (scheme != MassScheme::Averaged) return kernel(scheme);
+  auto matrices = kernel(MassScheme::Consistent);
+  matrices.M = 0.5 * (matrices.M + kernel(MassScheme::Lumped).M);
+  return matrices;
+}
+
 /// Calls `visitor(nodes, matrices)` for every element, with `nodes` a std::array<int, N> of node
 /// indices and `matrices` an ElementMatrices<N>. N is 1 (point mass, grounded spring), 2 (beam,
 /// spring) 3 or 4 (shells).
@@ -79,12 +88,12 @@ void for_each_element(const Model& model, MassScheme mass_scheme, Visitor&& visi
         const std::array<int, 4> nodes{{cell.nodes[0], cell.nodes[1], cell.nodes[2], cell.nodes[3]}};
         const std::array<Vec3, 4> xyz{{mesh.coordinates(nodes[0]), mesh.coordinates(nodes[1]),
                                        mesh.coordinates(nodes[2]), mesh.coordinates(nodes[3])}};
-        visitor(nodes, shell_mitc4(xyz, shell.section, mass_scheme));
+        visitor(nodes, with_mass_scheme(mass_scheme, [&](MassScheme m) { return shell_mitc4(xyz, shell.section, m); }));
       } else {
         const std::array<int, 3> nodes{{cell.nodes[0], cell.nodes[1], cell.nodes[2]}};
         const std::array<Vec3, 3> xyz{{mesh.coordinates(nodes[0]), mesh.coordinates(nodes[1]),
                                        mesh.coordinates(nodes[2])}};
-        visitor(nodes, shell_tri3(xyz, shell.section, mass_scheme));
+        visitor(nodes, with_mass_scheme(mass_scheme, [&](MassScheme m) { return shell_tri3(xyz, shell.section, m); }));
       }
     }
   }
@@ -95,12 +104,16 @@ void for_each_element(const Model& model, MassScheme mass_scheme, Visitor&& visi
       const std::array<int, 2> nodes{{cell.nodes[0], cell.nodes[1]}};
       const Vec3& v = beam.cell_orientations.empty() ? beam.orientation : beam.cell_orientations[k];
       if (beam.cell_offsets.empty() && beam.cell_releases.empty()) {
-        visitor(nodes, beam3d(mesh.coordinates(nodes[0]), mesh.coordinates(nodes[1]), v, beam.section, mass_scheme));
+        visitor(nodes, with_mass_scheme(mass_scheme, [&](MassScheme m) {
+                  return beam3d(mesh.coordinates(nodes[0]), mesh.coordinates(nodes[1]), v, beam.section, m);
+                }));
       } else {
-        visitor(nodes, beam3d_with_end_conditions(
-                           mesh.coordinates(nodes[0]), mesh.coordinates(nodes[1]), v, beam.section, mass_scheme,
-                           beam.cell_offsets.empty() ? std::array<Vec3, 2>{{Vec3::Zero(), Vec3::Zero()}} : beam.cell_offsets[k],
-                           beam.cell_releases.empty() ? std::array<unsigned char, 2>{{0, 0}} : beam.cell_releases[k]));
+        visitor(nodes, with_mass_scheme(mass_scheme, [&](MassScheme m) {
+                  return beam3d_with_end_conditions(
+                      mesh.coordinates(nodes[0]), mesh.coordinates(nodes[1]), v, beam.section, m,
+                      beam.cell_offsets.empty() ? std::array<Vec3, 2>{{Vec3::Zero(), Vec3::Zero()}} : beam.cell_offsets[k],
+                      beam.cell_releases.empty() ? std::array<unsigned char, 2>{{0, 0}} : beam.cell_releases[k]);
+                }));
       }
     }
   }

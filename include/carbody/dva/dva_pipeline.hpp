@@ -22,7 +22,7 @@
 ///   with --study:  study_mass.csv, study_suspension.csv, study_damping.csv, study_position.csv,
 ///                  study_frf.csv for one item (dva_study.hpp) and study.json (that item, f_1, FRF
 ///                  points); plot them with tools/plot_dva.py DIR.
-/// FE route (FILE is a carbody model file with `mesh:`): not wired yet — InputError (exit code 2).
+/// FE route (FILE is a carbody model file with `mesh:`, or a deck): pipeline/fe_dva.hpp.
 #include <carbody/dva/absorber_tuning.hpp>
 #include <carbody/dva/beam_absorber_system.hpp>
 #include <carbody/dva/free_free_beam.hpp>
@@ -44,6 +44,8 @@ struct DvaOptions {
   double force_position = -1.0;   ///< FRF force point x [m]; < 0: L/2
   double response_position = -1.0;  ///< FRF response point x [m]; < 0: L/2
   bool quiet = false;             ///< no table on stdout
+  int mode = 0;                   ///< FE route: 1-based bare-body mode to tune to; 0: first vertical bending
+  std::string direction = "z";    ///< FE route: mount axis x, y or z
 };
 
 struct ConfigurationModes {

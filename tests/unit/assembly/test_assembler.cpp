@@ -128,3 +128,18 @@ TEST(Assembler, MasslessDofsGetTheDocumentedSmallMass) {
   const AssembledSystem system = assemble(model, dofs, MassScheme::Consistent);
   EXPECT_EQ(system.n_mass_floor_dofs, 1);  // rz of node 4
 }
+
+TEST(Assembler, AveragedMassIsTheMeanOfConsistentAndLumped) {
+  // types.hpp: M_averaged = ½(M_consistent + M_lumped), K unchanged, total mass preserved.
+  const Model model = small_frame();
+  const DofMap dofs(model, active_dofs(model));
+  const AssembledSystem consistent = assemble(model, dofs, MassScheme::Consistent);
+  const AssembledSystem lumped = assemble(model, dofs, MassScheme::Lumped);
+  const AssembledSystem averaged = assemble(model, dofs, MassScheme::Averaged);
+  const Eigen::MatrixXd mc(consistent.M), ml(lumped.M), ma(averaged.M);
+  EXPECT_GT((mc - ml).norm(), 1e-3 * mc.norm());  // the two schemes differ on this model
+  EXPECT_LT((ma - 0.5 * (mc + ml)).norm(), 1e-12 * mc.norm());
+  EXPECT_LT((Eigen::MatrixXd(averaged.K) - Eigen::MatrixXd(consistent.K)).norm(), 1e-12 * Eigen::MatrixXd(consistent.K).norm());
+  EXPECT_NEAR(mass_properties(averaged.rigid_body_mass).mass, mass_properties(consistent.rigid_body_mass).mass, 1e-10);
+  EXPECT_STREQ(mass_scheme_name(MassScheme::Averaged), "averaged");
+}
