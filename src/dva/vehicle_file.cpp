@@ -83,7 +83,7 @@ YAML::Node load_yaml(const std::string& path) {
 
 CarBodyInput read_carbody(const VehicleReader& reader, const YAML::Node& node) {
   const std::string what = "carbody";
-  reader.check_keys(node, what, {"length", "mass", "bending_frequency_hz", "EI", "damping_ratio"});
+  reader.check_keys(node, what, {"length", "mass", "pitch_inertia", "bending_frequency_hz", "EI", "damping_ratio"});
   CarBodyInput carbody;
   carbody.where = reader.where(node);
   carbody.length = reader.positive(node, "length", what, "m");
@@ -96,6 +96,7 @@ CarBodyInput read_carbody(const VehicleReader& reader, const YAML::Node& node) {
                                 << (has_frequency ? ", not both" : ""));
   if (has_frequency) carbody.bending_frequency_hz = reader.positive(node, "bending_frequency_hz", what, "Hz");
   if (has_stiffness) carbody.bending_stiffness = reader.positive(node, "EI", what, "N·m²");
+  if (VehicleReader::has(node, "pitch_inertia")) carbody.pitch_inertia = reader.positive(node, "pitch_inertia", what, "kg·m²");
   if (const auto ratio = reader.optional_number(node, "damping_ratio", what)) {
     CARBODY_REQUIRE(*ratio >= 0.0 && *ratio < 1.0,
                     reader.where(node["damping_ratio"]) << ": carbody.damping_ratio must be in [0, 1), got " << *ratio);

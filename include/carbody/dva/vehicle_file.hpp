@@ -4,6 +4,8 @@
 ///   carbody:                 # required
 ///     length: 25.0           # L [m], required
 ///     mass: 32000            # M = ρAL [kg], the body WITHOUT the listed equipment, required
+///     pitch_inertia: 1.97e6  # J_c [kg·m²], optional: read for the ride model (ride/), the DVA's
+///                            # uniform beam has J = M L²/12
 ///     bending_frequency_hz: 10.0   # bare-body first vertical bending f_1 [Hz] ... or
 ///     EI: 3.94e9             # ... the bending stiffness [N·m²]: exactly one of the two
 ///     damping_ratio: 0.02    # ζ_b of bending 1 (optional, default 0.02)
@@ -35,6 +37,7 @@ struct CarBodyInput {
   double mass = 0.0;
   std::optional<double> bending_frequency_hz;
   std::optional<double> bending_stiffness;  ///< EI
+  std::optional<double> pitch_inertia;      ///< J_c [kg·m²] (ride model only)
   double damping_ratio = 0.02;
   std::string where;  ///< "file:line" of the section
 };

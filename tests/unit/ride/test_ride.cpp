@@ -213,3 +213,26 @@ TEST(RideTimeDomain, GeneratedSampleGivesThePsdRms) {
   RecordProperty("rms_sweep", std::to_string(sweep.points[0].rms_acceleration));
   EXPECT_NEAR(result.rms_lines / sweep.points[0].rms_acceleration, 1.0, 0.03);
 }
+
+TEST(RideStudy, SeedConclusionHeavyItemsAtTheCentreTunedBelowBendingLowerCentreWz) {
+  // Seed paper §6.3 / §7 (SEED.md): heavy equipment as close to the centre as possible, its suspension
+  // frequency below the car-body bending frequency. The two bundled vehicle files differ only in the
+  // positions and mounts of E2, E3, E5 (tuned by Eq. 47 + Den Hartog in optimised.yaml). Qualitative
+  // check of the paper's conclusion over the 110–160 km/h part of its test range; at 170–180 km/h
+  // the two layouts are within 1 % (README, ride study).
+  using namespace carbody::ride;
+  const std::string dir = std::string(CARBODY_SOURCE_DIR) + "/meshes/examples/ride/";
+  const std::vector<double> speeds{110, 120, 130, 140, 150, 160};
+  const RideSweep initial = ride_sweep(assemble_ride_model(read_ride_vehicle(dir + "initial.yaml"), 3), "german_low", speeds);
+  const RideSweep optimised = ride_sweep(assemble_ride_model(read_ride_vehicle(dir + "optimised.yaml"), 3), "german_low", speeds);
+  ASSERT_EQ(initial.points.size(), optimised.points.size());
+  int compared = 0;
+  for (std::size_t i = 0; i < initial.points.size(); ++i) {
+    if (initial.points[i].position != "centre") continue;
+    ASSERT_EQ(optimised.points[i].position, "centre");
+    EXPECT_LT(optimised.points[i].wz, initial.points[i].wz) << initial.points[i].speed_kmh << " km/h";
+    EXPECT_LT(optimised.points[i].rms_acceleration, initial.points[i].rms_acceleration) << initial.points[i].speed_kmh << " km/h";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6);
+}
