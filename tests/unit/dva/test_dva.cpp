@@ -471,7 +471,7 @@ TEST(VehicleFile, ErrorsNameFileAndLine) {
   EXPECT_NE(input_error_of("/nonexistent/vehicle.yaml").find("not found"), std::string::npos);
 }
 
-TEST(VehicleFile, ModelFileIsRecognisedAndTheFeRouteIsReported) {
+TEST(VehicleFile, ModelFileIsRecognisedAndSentToTheFeRoute) {
   const std::string model = write_temporary("model.yaml", "mesh: beam.msh\nmaterials: {}\n");
   EXPECT_EQ(classify_dva_input(model), DvaInputKind::Model);
   DvaOptions options;
@@ -480,7 +480,8 @@ TEST(VehicleFile, ModelFileIsRecognisedAndTheFeRouteIsReported) {
     run_dva(options);
     FAIL() << "expected an InputError";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("FE route: not yet wired"), std::string::npos);
+    // run_dva is the analytic route; model files go to run_fe_dva (pipeline/fe_dva.hpp, tested there).
+    EXPECT_NE(std::string(error.what()).find("run_fe_dva"), std::string::npos);
   }
 }
 
