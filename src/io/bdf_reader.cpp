@@ -779,7 +779,14 @@ private:
         k += n + 3;
       }
     }
-    p.section.shear_area_y = p.section.shear_area_z = 0.0;
+    // Shear: ROD uses K1 = K2 = 0.9 (this reproduces the Simcenter Nastran reference of the
+    // pyn_beam_modes peer deck to 1e-5; shear-rigid it is 1.4 % to 30 % off). The factors Nastran
+    // uses for the other library sections are not known here: shear-rigid, like PBAR K1/K2 blank.
+    p.section.shear_area_y = p.section.shear_area_z = type == "ROD" ? 0.9 * p.section.area : 0.0;
+    if (type != "ROD" && m_shear_rigid_library_noted.insert(type).second) {
+      m_notes.push_back(card.where() + ": section " + type + " is taken shear-rigid (Nastran's shear factors for it are "
+                        "not reproduced; slender members are unaffected)");
+    }
     return p;
   }
 
@@ -1009,6 +1016,7 @@ private:
         cell.nodes[0] = a;
         cell.nodes[1] = b;
         beam.cell = m_model.mesh.add_cell(cell);
+        if (std::string(name) == "CBEAM") m_cbeam_cells.insert(beam.cell);
         if (!groups.count(pid)) order.push_back(pid);
         groups[pid].push_back(beam);
         m_beam_users[pid] = card;
@@ -1030,7 +1038,49 @@ private:
                           std::to_string(alpha * 180.0 / kPi) + " deg)");
       }
       const BeamPropertyData& p = m_beam_properties[pid];
-      add_beam_group(m_model, p.kind + "_" + std::to_string(pid), "MAT1_" + std::to_string(p.mid), section, cells);
+      BeamSection stiffness_section = section;
+      if (!m_coupled_mass) {
+        lump_beam_mass(section, cells);
+        stiffness_section.material.rho = 0.0;
+        stiffness_section.nonstructural_mass = 0.0;
+      }
+      add_beam_group(m_model, p.kind + "_" + std::to_string(pid), "MAT1_" + std::to_string(p.mid), stiffness_section, cells);
+    }
+    for (auto& [key, mass] : m_lumped_beam_mass) m_model.point_masses.push_back(mass);
+    if (!m_coupled_mass && !order.empty()) {
+      m_notes.push_back("lumped mass (no PARAM COUPMASS > 0): CBAR/CBEAM mass lumped as Nastran does, half to each end in "
+                        "translation only (CBEAM: with half its torsional inertia), as point masses");
+    }
+  }
+
+  /// Nastran's lumped beam mass (COUPMASS <= 0): (rho A + NSM) L / 2 at each end in translation,
+  /// no rotary inertia; a CBEAM also gets rho (I1 + I2) L / 2 about its axis. Summed per
+  /// (grid, end offset) into point masses; the beam group then carries stiffness only.
+  void lump_beam_mass(const BeamSection& s, const std::vector<BeamCell>& cells) {
+    for (const BeamCell& beam : cells) {
+      const Cell& cell = m_model.mesh.cell(beam.cell);
+      const Vec3 a = m_model.mesh.coordinates(cell.nodes[0]) + beam.offsets[0];
+      const Vec3 b = m_model.mesh.coordinates(cell.nodes[1]) + beam.offsets[1];
+      const double length = (b - a).norm();
+      const double half_mass = 0.5 * (s.material.rho * s.area + s.nonstructural_mass) * length;
+      Mat3 inertia = Mat3::Zero();
+      if (m_cbeam_cells.count(beam.cell)) {
+        const Vec3 axis = (b - a) / length;
+        inertia = 0.5 * s.material.rho * (s.Iy + s.Iz) * length * axis * axis.transpose();
+      }
+      for (int end = 0; end < 2; ++end) {
+        const Vec3& offset = beam.offsets[end];
+        const auto key = std::make_pair(cell.nodes[end], std::array<double, 3>{{offset.x(), offset.y(), offset.z()}});
+        auto [it, inserted] = m_lumped_beam_mass.try_emplace(key);
+        PointMass& mass = it->second;
+        if (inserted) {
+          mass.name = "lumped beam mass at grid " + std::to_string(m_model.mesh.node_id(cell.nodes[end]));
+          mass.node = cell.nodes[end];
+          mass.offset = offset;
+        }
+        mass.mass += half_mass;
+        mass.inertia += inertia;
+      }
     }
   }
 
@@ -1457,9 +1507,9 @@ private:
   // --- eigenvalue method -----------------------------------------------------------------------
   void read_method() {
     m_model.analysis.mass = m_coupled_mass ? MassScheme::Consistent : MassScheme::Lumped;
-    if (!m_coupled_mass) {
-      m_notes.push_back("no PARAM COUPMASS > 0: lumped mass (Nastran's default); carbody's lumped beam mass keeps "
-                        "rotary and torsional inertia (beam3d.hpp), Nastran's CBAR lumped mass has none");
+    if (!m_coupled_mass && !m_model.shells.empty()) {
+      m_notes.push_back("no PARAM COUPMASS > 0: lumped mass (Nastran's default); the shells use carbody's lumped mass "
+                        "with its rotary-inertia policy (shell_drilling.hpp)");
     }
     if (!m_deck.control.sol.empty() && m_deck.control.sol != "103" && m_deck.control.sol != "SEMODES" &&
         m_deck.control.sol != "3") {
@@ -1501,8 +1551,8 @@ private:
       CARBODY_REQUIRE(*v2 > 0.0, method->where() << ": V2 = " << *v2 << " Hz must be > 0");
       m_model.analysis.fmax_hz = *v2;
     } else {
-      m_notes.push_back(method->where() + ": no upper frequency V2: the band is up to fmax = " +
-                        std::to_string(m_model.analysis.fmax_hz) + " Hz (default); give --fmax");
+      m_notes.push_back(method->where() + ": no upper frequency V2: the band ends at the default fmax = " +
+                        std::to_string(m_model.analysis.fmax_hz) + " Hz unless --fmax is given");
     }
     if (nd) {
       CARBODY_REQUIRE(*nd > 0, method->where() << ": ND must be > 0");
@@ -1543,6 +1593,9 @@ private:
   std::map<long, double> m_mass_properties;
   std::map<long, const Card*> m_beam_users;
   std::set<std::string> m_floored;
+  std::set<int> m_cbeam_cells;
+  std::set<std::string> m_shear_rigid_library_noted;
+  std::map<std::pair<int, std::array<double, 3>>, PointMass> m_lumped_beam_mass;
   int m_celas_apart = 0;
 };
 

@@ -468,7 +468,7 @@ void add_framed_constraints(Model& model, const std::vector<FramedConstraint>& c
     std::ostringstream note;
     note << penalty.origin << ": node " << model.mesh.node_id(node) << " components " << digits
          << " lie in a frame no global axes match; applied as a penalty spring (k = " << kPenaltyFactor
-         << " x the node's largest element stiffness; relative error ~1e-8)";
+         << " x the node's largest element stiffness; relative error in omega^2 below ~1e-4)";
     notes.push_back(note.str());
   }
 }

@@ -646,7 +646,7 @@ private:
       // Axis offset from the reference line (OFFSETi in section extents) and the I-section origin l.
       const Vec3 shift = -(offset1 * extent_1) * R.row(1).transpose() +
                          (-(offset2 * extent_2) + centroid_2) * R.row(2).transpose();
-      if (shift.norm() > 0.0) beam.offsets = {m_units.length * shift, m_units.length * shift};
+      if (shift.norm() > 1e-12 * std::max(extent_1, extent_2)) beam.offsets = {m_units.length * shift, m_units.length * shift};
       cells.push_back(beam);
     }
     if (alpha != 0.0) {

@@ -20,7 +20,8 @@
 ///    PBAR, PBARL, PBEAM, PBEAML (ROD, TUBE, BAR, BOX, I, T, L, CHAN; deck_common.hpp): one group
 ///    per PID (PBAR_<pid>, ...) with per-element orientation, offsets and releases (model.hpp).
 ///    I12 ≠ 0 is handled by turning v to the principal axes. PBAR K1/K2 blank = shear-rigid,
-///    PBEAM K1/K2 default 1.
+///    PBEAM K1/K2 default 1, PBARL/PBEAML ROD K = 0.9 (matches Simcenter Nastran), the other
+///    library sections shear-rigid (noted).
 ///  - CONM2 (CID −1/0/n, offset, inertia with Nastran's −I21 sign convention), CONM1 (6×6, when it
 ///    is a rigid mass: isotropic translation), CMASS1/CMASS2 + PMASS grounded, summed per grid
 ///    (isotropic in translation).
@@ -33,6 +34,11 @@
 ///  - EIGRL (V1, V2 → fmax, ND → max_modes, NORM), EIGR (F2, ND), selected by METHOD; PARAM
 ///    WTMASS, COUPMASS (> 0 consistent, else lumped), AUTOSPC (carbody always removes DOFs with
 ///    neither stiffness nor mass).
+///  - Lumped mass (Nastran's default, no COUPMASS > 0): the beams get Nastran's lumped mass, not
+///    carbody's HRZ beam mass — half of (ρA + NSM)L at each end in translation only, a CBEAM also
+///    half its torsional inertia ρ(I1 + I2)L about its axis — as point masses (beam groups keep
+///    the stiffness, ρ = 0); rotations without mass get the assembler's mass floor. Shells use
+///    carbody's lumped shell mass. Consistent mass (COUPMASS > 0): carbody's consistent matrices.
 /// Cards with no effect on real eigenvalues (loads, output, thermal materials, damping, USET,
 /// DEBUG, …) are skipped with a note; unknown cards are skipped with a warning naming file, line
 /// and card; unsupported elements, constraints and properties that would change the result are an
@@ -41,7 +47,8 @@
 /// Limitations (each reported where it applies): no output in the grids' CD frames (modes are in
 /// basic); a CELAS between separated grids acts at their midpoint (rigid-body invariant, like
 /// CBUSH); a PBAR/PBEAM with A, I1, I2 or J = 0 gets 1e-10 of the section's scale (validate()
-/// needs > 0); PBARL/PBEAML T, L, CHAN: the beam axis runs through the section centroid;
+/// needs > 0); PBARL/PBEAML T, L, CHAN: the beam axis runs through the section centroid, and
+/// sections other than ROD are shear-rigid;
 /// tapered PBEAM/PBEAML and variable shell thickness are rejected.
 #include <carbody/io/deck_common.hpp>
 #include <carbody/model/model.hpp>

@@ -1,0 +1,289 @@
+// Abaqus/CalculiX input reader (io/inp_reader.hpp): every keyword on a small deck written by the
+// test, errors that name file, line and keyword, and analytic end-to-end checks (a cantilever
+// beam and a spring–mass chain) read from .inp.
+#include <carbody/core/error.hpp>
+#include <carbody/io/inp_reader.hpp>
+#include <carbody/pipeline/solve_pipeline.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "../support/msh_writer.hpp"
+
+using namespace carbody;
+using namespace carbody::testing;
+
+namespace {
+
+Model read_deck(const std::string& name, const std::string& text, const std::string& units = "SI") {
+  const std::string dir = fresh_directory("inp_" + name);
+  write_text(dir + "/deck.inp", text);
+  return read_inp(dir + "/deck.inp", {deck::unit_system(units)});
+}
+
+std::string read_error(const std::string& name, const std::string& text) {
+  try {
+    read_deck(name, text);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+bool has_note(const Model& model, const std::string& part) {
+  return std::any_of(model.notes.begin(), model.notes.end(),
+                     [&](const std::string& n) { return n.find(part) != std::string::npos; });
+}
+
+const Support* support_fixing(const Model& model, int node, int dof) {
+  for (const auto& s : model.supports) {
+    if (s.fixed[dof] && std::find(s.nodes.begin(), s.nodes.end(), node) != s.nodes.end()) return &s;
+  }
+  return nullptr;
+}
+
+const char* kSteel = "*MATERIAL, NAME=Steel\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850.\n";
+
+}  // namespace
+
+TEST(InpReader, NodesElementsSetsWithGenerateAndShellSectionInMillimetres) {
+  const std::string deck = std::string("*HEADING\nplate\n** a comment\n") +
+                           "*NODE, NSET=ALL\n1, 0, 0, 0\n2, 100, 0, 0\n3, 100, 100, 0\n4, 0, 100, 0\n5, 200, 0, 0\n"
+                           "6, 200, 100\n"                              // z omitted: 0
+                           "*ELEMENT, TYPE=S4, ELSET=QUADS\n1, 1, 2, 3, 4\n2, 2, 5, 6, 3\n"
+                           "*ELEMENT, TYPE=S3\n3, 1, 2, 3\n"
+                           "*ELSET, ELSET=TRI\n3\n"
+                           "*ELSET, ELSET=PLATE, GENERATE\n1, 3, 1\n"
+                           "*NSET, NSET=EDGE\n1, 4\n"
+                           "*MATERIAL, NAME=Steel\n*ELASTIC, TYPE=ISO\n210000., 0.3\n*DENSITY\n7.85e-9\n"
+                           "*Shell Section, elset=PLATE, material=STEEL, offset=0.5\n2.0\n"
+                           "*BOUNDARY\nEDGE, 1, 3\n4, 4, 6\n";
+  const Model model = read_deck("plate", deck, "mm-t-s");
+  EXPECT_EQ(model.input_units, "mm-t-s");
+  ASSERT_EQ(model.mesh.n_nodes(), 6);
+  EXPECT_TRUE(model.mesh.coordinates(5).isApprox(Vec3(0.2, 0.1, 0.0)));
+  ASSERT_EQ(model.shells.size(), 1u);
+  const ShellProperty& shell = model.shells.front();
+  EXPECT_EQ(shell.group_name, "PLATE");
+  EXPECT_EQ(model.mesh.groups()[shell.group].cells.size(), 3u);
+  EXPECT_NEAR(shell.section.thickness, 0.002, 1e-15);
+  EXPECT_NEAR(shell.section.offset, -0.001, 1e-15);  // OFFSET = 0.5: the nodes on the top surface
+  EXPECT_NEAR(shell.section.material.E, 2.1e11, 1.0);
+  EXPECT_NEAR(shell.section.material.rho, 7850.0, 1e-9);
+  EXPECT_EQ(model.mesh.cell(model.mesh.groups()[shell.group].cells[2]).type, CellType::Tri3);
+  EXPECT_TRUE(support_fixing(model, 0, 2));
+  EXPECT_TRUE(support_fixing(model, 3, 0) && support_fixing(model, 3, 5));
+  EXPECT_FALSE(support_fixing(model, 1, 0));
+  EXPECT_EQ(model.analysis.mass, MassScheme::Consistent);
+  EXPECT_TRUE(has_note(model, "no *FREQUENCY step"));
+}
+
+TEST(InpReader, BeamSectionsRectCircPipeBoxIAndGeneral) {
+  std::string deck = "*NODE\n1,0,0,0\n2,1,0,0\n3,2,0,0\n4,3,0,0\n5,4,0,0\n6,5,0,0\n7,6,0,0\n";
+  deck += "*ELEMENT,TYPE=B31,ELSET=R\n1,1,2\n*ELEMENT,TYPE=B31,ELSET=C\n2,2,3\n*ELEMENT,TYPE=B31,ELSET=P\n3,3,4\n";
+  deck += "*ELEMENT,TYPE=B31,ELSET=B\n4,4,5\n*ELEMENT,TYPE=B31,ELSET=I\n5,5,6\n*ELEMENT,TYPE=B31R,ELSET=G\n6,6,7\n";
+  deck += kSteel;
+  deck += "*BEAM SECTION, ELSET=R, MATERIAL=STEEL, SECTION=RECT\n0.02, 0.05\n0, 1, 0\n";
+  deck += "*BEAM SECTION, ELSET=C, MATERIAL=STEEL, SECTION=CIRC\n0.03\n0, 0, 1\n";          // Abaqus: radius
+  deck += "*BEAM GENERAL SECTION, ELSET=P, MATERIAL=STEEL, SECTION=PIPE\n0.05, 0.005\n0, 1, 0\n";
+  deck += "*BEAM SECTION, ELSET=B, MATERIAL=STEEL, SECTION=BOX\n0.1, 0.2, 0.01, 0.02, 0.01, 0.02\n0, 1, 0\n";
+  deck += "*BEAM SECTION, ELSET=I, MATERIAL=STEEL, SECTION=I\n0.1, 0.2, 0.1, 0.1, 0.01, 0.01, 0.006\n0, 1, 0\n";
+  deck += "*BEAM GENERAL SECTION, ELSET=G, SECTION=GENERAL, DENSITY=2700\n1e-3, 2e-7, 0, 3e-7, 4e-7\n0, 1, 0\n7.0e10, 2.6e10\n";
+  deck += "*BOUNDARY\n1, ENCASTRE\n";
+  const Model model = read_deck("beams", deck);
+  ASSERT_EQ(model.beams.size(), 6u);
+  const auto beam = [&](const std::string& name) -> const BeamProperty& {
+    return *std::find_if(model.beams.begin(), model.beams.end(), [&](const BeamProperty& b) { return b.group_name == name; });
+  };
+  const double nu = 0.3;
+  // RECT a = 0.02 along n1 (= local y), b = 0.05 along n2 (= local z).
+  const BeamProperty& rect = beam("R");
+  EXPECT_TRUE(rect.orientation.isApprox(Vec3::UnitY()));
+  EXPECT_NEAR(rect.section.area, 1e-3, 1e-15);
+  EXPECT_NEAR(rect.section.Iz, 0.05 * std::pow(0.02, 3) / 12.0, 1e-18);  // ∫y² = I22
+  EXPECT_NEAR(rect.section.Iy, 0.02 * std::pow(0.05, 3) / 12.0, 1e-18);  // ∫z² = I11
+  EXPECT_NEAR(rect.section.shear_area_y, 10 * (1 + nu) / (12 + 11 * nu) * 1e-3, 1e-15);
+  const BeamProperty& circ = beam("C");
+  EXPECT_NEAR(circ.section.area, kPi * 0.03 * 0.03, 1e-15);
+  EXPECT_NEAR(circ.section.J, kPi * std::pow(0.03, 4) / 2.0, 1e-18);
+  const BeamProperty& pipe = beam("P");
+  EXPECT_NEAR(pipe.section.area, kPi * (0.05 * 0.05 - 0.045 * 0.045), 1e-15);
+  EXPECT_NEAR(pipe.section.J, kPi * (std::pow(0.05, 4) - std::pow(0.045, 4)) / 2.0, 1e-18);
+  const BeamProperty& box = beam("B");
+  EXPECT_NEAR(box.section.area, 0.1 * 0.2 - 0.08 * 0.16, 1e-15);
+  EXPECT_NEAR(box.section.Iy, (0.1 * std::pow(0.2, 3) - 0.08 * std::pow(0.16, 3)) / 12.0, 1e-15);
+  // I: l = 0.1 = h/2, symmetric: no offset; I11 (strong, about 1) = ∫x2².
+  const BeamProperty& ibeam = beam("I");
+  const double web = 0.2 - 0.02;
+  EXPECT_NEAR(ibeam.section.area, 2 * 0.1 * 0.01 + web * 0.006, 1e-15);
+  EXPECT_NEAR(ibeam.section.Iy, 2 * (0.1 * std::pow(0.01, 3) / 12 + 0.1 * 0.01 * 0.095 * 0.095) + 0.006 * std::pow(web, 3) / 12,
+              1e-15);
+  EXPECT_TRUE(ibeam.cell_offsets.empty());
+  const BeamProperty& general = beam("G");
+  EXPECT_NEAR(general.section.material.E, 7e10, 1.0);
+  EXPECT_NEAR(general.section.material.nu, 7.0 / 5.2 - 1.0, 1e-12);
+  EXPECT_NEAR(general.section.material.rho, 2700.0, 1e-12);
+  EXPECT_NEAR(general.section.Iy, 2e-7, 1e-20);
+  EXPECT_NEAR(general.section.Iz, 3e-7, 1e-20);
+  EXPECT_EQ(general.section.shear_area_y, 0.0);
+  EXPECT_TRUE(has_note(model, "B31R"));
+}
+
+TEST(InpReader, MassRotaryInertiaAndSpringsSpringaSpring1Spring2) {
+  std::string deck = "*NODE\n1,0,0,0\n2,1,0,0\n3,1,0,0\n4,2,1,0\n";
+  deck += "*ELEMENT,TYPE=MASS,ELSET=M\n10,2\n*ELEMENT,TYPE=ROTARYI,ELSET=J\n11,2\n";
+  deck += "*ELEMENT,TYPE=SPRINGA,ELSET=KA\n12,1,2\n*ELEMENT,TYPE=SPRING1,ELSET=K1\n13,3\n";
+  deck += "*ELEMENT,TYPE=SPRING2,ELSET=K2\n14,2,3\n*ELEMENT,TYPE=SPRINGA,ELSET=KB\n15,2,4\n";
+  deck += "*MASS,ELSET=M\n5.0\n*ROTARY INERTIA,ELSET=J\n1.,2.,3.,0.1,0.2,0.3\n";
+  deck += "*SPRING,ELSET=KA\n\n1000.\n";         // SPRINGA: a blank line, then the constant
+  deck += "*SPRING,ELSET=K1\n5\n2000.\n";        // SPRING1 in DOF 5 (rotation)
+  deck += "*SPRING,ELSET=K2\n2,2\n3000.\n";
+  deck += "*SPRING,ELSET=KB\n4000.\n";           // CalculiX also accepts the constant alone
+  deck += "*BOUNDARY\n1,1,6\n";
+  const Model model = read_deck("equipment", deck);
+  ASSERT_EQ(model.point_masses.size(), 2u);
+  EXPECT_DOUBLE_EQ(model.point_masses[0].mass, 5.0);
+  const Mat3& J = model.point_masses[1].inertia;
+  EXPECT_DOUBLE_EQ(J(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(J(0, 1), 0.1);  // I12
+  EXPECT_DOUBLE_EQ(J(0, 2), 0.2);  // I13
+  EXPECT_DOUBLE_EQ(J(1, 2), 0.3);  // I23
+  ASSERT_EQ(model.springs.size(), 4u);
+  EXPECT_DOUBLE_EQ(model.springs[0].stiffness(0), 1000.0);
+  EXPECT_TRUE(model.springs[0].axes.row(0).transpose().isApprox(Vec3::UnitX()));
+  EXPECT_EQ(model.springs[1].node_b, kGround);
+  EXPECT_DOUBLE_EQ(model.springs[1].stiffness(4), 2000.0);
+  EXPECT_DOUBLE_EQ(model.springs[2].stiffness(1), 3000.0);
+  EXPECT_TRUE(model.springs[3].axes.row(0).transpose().isApprox(Vec3(1, 1, 0).normalized()));
+  EXPECT_DOUBLE_EQ(model.springs[3].stiffness(0), 4000.0);
+}
+
+// Read only: the couplings share nodes (a solve would reject the doubly dependent DOFs).
+TEST(InpReader, RigidBodyKinematicAndDistributingCouplingsAndSurfaces) {
+  std::string deck = "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n10,0.5,0.5,1\n11,0.5,0.5,2\n12,0.5,0.5,3\n13,9,9,9\n14,0.5,0.5,4\n";
+  deck += "*ELEMENT,TYPE=S4,ELSET=P\n1,1,2,3,4\n*ELEMENT,TYPE=DCOUP3D,ELSET=D\n20,12\n";
+  deck += kSteel;
+  deck += "*SHELL SECTION,ELSET=P,MATERIAL=STEEL\n0.01\n";
+  deck += "*NSET,NSET=CORNERS\n1,2,3,4\n";
+  deck += "*RIGID BODY,NSET=CORNERS,REF NODE=10,ROT NODE=13\n";
+  deck += "*KINEMATIC COUPLING,REF NODE=11\nCORNERS,1,3\n";
+  deck += "*DISTRIBUTING COUPLING,ELSET=D\n1,1.\n2,2.\n3,1.\n";
+  deck += "*SURFACE,NAME=TOP,TYPE=ELEMENT\nP,SPOS\n";
+  deck += "*COUPLING,REF NODE=14,SURFACE=TOP\n*DISTRIBUTING\n1,3\n";
+  deck += "*BOUNDARY\n13,1,2\n";          // ROT NODE: rotations 1-2 of REF NODE 10
+  const Model model = read_deck("couplings", deck);
+  ASSERT_EQ(model.rigid_links.size(), 4u);
+  const RigidLink& body = model.rigid_links[0];
+  EXPECT_EQ(body.type, RigidLinkType::Rbe2);
+  EXPECT_EQ(body.master, model.mesh.find_node(10));
+  EXPECT_EQ(body.nodes.size(), 4u);
+  const RigidLink& kinematic = model.rigid_links[1];
+  EXPECT_TRUE(kinematic.dofs[2] && !kinematic.dofs[3]);
+  const RigidLink& distributing = model.rigid_links[2];
+  EXPECT_EQ(distributing.type, RigidLinkType::Rbe3);
+  EXPECT_EQ(distributing.master, model.mesh.find_node(12));
+  EXPECT_EQ(distributing.weights, (std::vector<double>{1.0, 2.0, 1.0}));
+  EXPECT_EQ(model.rigid_links[3].type, RigidLinkType::Rbe3);
+  EXPECT_EQ(model.rigid_links[3].nodes.size(), 4u);
+  const int ref = model.mesh.find_node(10);
+  EXPECT_TRUE(support_fixing(model, ref, 3) && support_fixing(model, ref, 4));
+  EXPECT_FALSE(support_fixing(model, ref, 5));
+}
+
+TEST(InpReader, TransformCylindricalBoundaryAndIncludeAndFrequencyStep) {
+  const std::string dir = fresh_directory("inp_transform");
+  write_text(dir + "/nodes.inp", "*NODE\n1,1,0,0\n2,0,1,0\n3,0.8660254037844386,0.5,0\n4,0,0,0\n");
+  write_text(dir + "/deck.inp", std::string("*INCLUDE, INPUT=nodes.inp\n") +
+                                    "*ELEMENT,TYPE=B31,ELSET=B\n1,1,4\n2,2,4\n3,3,4\n" + kSteel +
+                                    "*BEAM SECTION,ELSET=B,MATERIAL=STEEL,SECTION=RECT\n0.01,0.01\n0,0,1\n"
+                                    "*NSET,NSET=RIM\n1,2,3\n*TRANSFORM,NSET=RIM,TYPE=C\n0,0,0,0,0,1\n"
+                                    "*BOUNDARY\nRIM,2\n4,1,6\n"
+                                    "*STEP\n*FREQUENCY\n12, 1., 250.\n*NODE FILE\nU\n*END STEP\n");
+  const Model model = read_inp(dir + "/deck.inp");
+  EXPECT_TRUE(support_fixing(model, 0, 1));   // u_θ at θ = 0 is UY
+  EXPECT_TRUE(support_fixing(model, 1, 0));   // at θ = 90° it is −UX
+  ASSERT_EQ(model.springs.size(), 1u);        // θ = 30°: penalty spring
+  EXPECT_EQ(model.springs[0].node_a, 2);
+  EXPECT_EQ(model.analysis.max_modes, 12);
+  EXPECT_DOUBLE_EQ(model.analysis.fmax_hz, 250.0);
+  EXPECT_TRUE(has_note(model, "lower frequency ignored"));
+  EXPECT_TRUE(has_note(model, "skipped 1 *NODE FILE"));
+}
+
+TEST(InpReader, ErrorsNameTheFileLineAndKeyword) {
+  const std::string nodes = "*NODE\n1,0,0,0\n2,1,0,0\n";
+  std::string error = read_error("err_type", nodes + "*ELEMENT,TYPE=C3D8,ELSET=E\n1,1,2,1,2,1,2,1,2\n");
+  EXPECT_NE(error.find("deck.inp:4: *ELEMENT: element type C3D8 is not supported"), std::string::npos) << error;
+  error = read_error("err_equation", nodes + "*EQUATION\n2\n1,1,1.,2,1,-1.\n");
+  EXPECT_NE(error.find("deck.inp:4: *EQUATION is not supported"), std::string::npos) << error;
+  error = read_error("err_set", nodes + "*ELEMENT,TYPE=B31,ELSET=E\n1,1,2\n" + kSteel +
+                                    "*BEAM SECTION,ELSET=F,MATERIAL=STEEL,SECTION=RECT\n0.1,0.1\n0,0,1\n");
+  EXPECT_NE(error.find("*BEAM SECTION: element set F is not defined"), std::string::npos) << error;
+  error = read_error("err_number", "*NODE\n1,0,0,0\n2,1,x,0\n");
+  EXPECT_NE(error.find("deck.inp:3: *NODE: y = 'x' is not a number"), std::string::npos) << error;
+  error = read_error("err_section", nodes + "*ELEMENT,TYPE=B31,ELSET=E\n1,1,2\n");
+  EXPECT_NE(error.find("element 1 (B31) has no section"), std::string::npos) << error;
+  error = read_error("err_include", "*INCLUDE,INPUT=gone.inp\n");
+  EXPECT_NE(error.find("gone.inp: cannot open the file (included from"), std::string::npos) << error;
+  const Model unknown = read_deck("unknown", nodes + "*ELEMENT,TYPE=MASS,ELSET=M\n1,1\n*MASS,ELSET=M\n1.\n*FOO BAR\n1\n");
+  EXPECT_TRUE(has_note(unknown, "unknown keyword *FOO BAR at "));
+}
+
+// Cantilever of 20 B31 with a slender rectangle (r/L ≈ 3e-3: shear and rotary inertia below
+// 1e-4): Euler–Bernoulli f_n = (β_n L)² / (2π L²) √(EI/ρA), β_1 L = 1.8751040687,
+// β_2 L = 4.6940911330 (cos·cosh = −1). Tolerance 0.1 % (20 cubic elements).
+TEST(InpReader, CantileverBeamMatchesEulerBernoulli) {
+  std::ostringstream deck;
+  deck.precision(17);
+  const double L = 10.0, a = 0.06, b = 0.1, E = 2.1e11, rho = 7850.0;
+  deck << "*NODE\n";
+  for (int i = 0; i <= 20; ++i) deck << i + 1 << ", " << L * i / 20.0 << ", 0, 0\n";
+  deck << "*ELEMENT, TYPE=B31, ELSET=BEAM\n";
+  for (int i = 0; i < 20; ++i) deck << i + 1 << ", " << i + 1 << ", " << i + 2 << "\n";
+  deck << "*MATERIAL, NAME=STEEL\n*ELASTIC\n" << E << ", 0.3\n*DENSITY\n" << rho << "\n";
+  deck << "*BEAM SECTION, ELSET=BEAM, MATERIAL=STEEL, SECTION=RECT\n" << a << ", " << b << "\n0, 1, 0\n";
+  deck << "*BOUNDARY\n1, ENCASTRE\n*STEP\n*FREQUENCY\n4, 0, 5.0\n*END STEP\n";
+  const std::string dir = fresh_directory("inp_cantilever");
+  write_text(dir + "/beam.inp", deck.str());
+  const SolveOutcome o = solve_model(read_model(dir + "/beam.inp"), false);
+  ASSERT_EQ(o.status, "ok") << o.message;
+  const double area = a * b;
+  const double I_weak = b * a * a * a / 12.0, I_strong = a * b * b * b / 12.0;  // a along y, b along z
+  const auto f = [&](double beta_l, double I) {
+    return beta_l * beta_l / (2 * kPi * L * L) * std::sqrt(E * I / (rho * area));
+  };
+  std::vector<double> expected = {f(1.8751040687, I_weak), f(1.8751040687, I_strong), f(4.6940911330, I_weak)};
+  std::sort(expected.begin(), expected.end());
+  ASSERT_GE(o.modal.n_modes(), 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(frequency_hz(o.modal.omega2(i)), expected[i], 1e-3 * expected[i]) << "mode " << i + 1;
+  }
+}
+
+// Chain of 5 masses m on SPRINGA springs k, fixed at one end, motion along x only: exact
+// ω_j = 2 √(k/m) sin((2j − 1)π / (2(2N + 1))), N = 5 (fixed–free chain).
+TEST(InpReader, SpringMassChainMatchesTheExactChain) {
+  const double k = 4.0e4, m = 2.5;
+  std::ostringstream deck;
+  deck << "*NODE\n";
+  for (int i = 0; i <= 5; ++i) deck << i + 1 << ", " << i << ", 0, 0\n";
+  deck << "*ELEMENT, TYPE=SPRINGA, ELSET=K\n";
+  for (int i = 0; i < 5; ++i) deck << i + 1 << ", " << i + 1 << ", " << i + 2 << "\n";
+  deck << "*ELEMENT, TYPE=MASS, ELSET=M\n";
+  for (int i = 1; i <= 5; ++i) deck << 10 + i << ", " << i + 1 << "\n";
+  deck << "*SPRING, ELSET=K\n\n" << k << "\n*MASS, ELSET=M\n" << m << "\n";
+  deck << "*NSET, NSET=ALL, GENERATE\n1, 6\n*BOUNDARY\n1, 1\nALL, 2, 3\n*STEP\n*FREQUENCY\n5, , 50\n*END STEP\n";
+  const std::string dir = fresh_directory("inp_chain");
+  write_text(dir + "/chain.inp", deck.str());
+  const SolveOutcome o = solve_model(read_model(dir + "/chain.inp"), false);
+  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.modal.n_modes(), 5);
+  for (int j = 1; j <= 5; ++j) {
+    const double omega = 2.0 * std::sqrt(k / m) * std::sin((2 * j - 1) * kPi / (2.0 * (2 * 5 + 1)));
+    EXPECT_NEAR(frequency_hz(o.modal.omega2(j - 1)), omega / (2 * kPi), 1e-9 * omega) << "mode " << j;
+  }
+}

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Cross-check of the Abaqus/CalculiX reader (io/inp_reader.hpp) against CalculiX: every model in
+# this folder is solved by CalculiX (ccx, Debian package calculix-ccx) and by carbody from the
+# SAME .inp file, and the natural frequencies are compared mode by mode (sorted). Prints a Markdown
+# table and exits 1 when a model differs by more than the tolerance (1 %, issue 7).
+#
+#   plate.inp  cantilever steel plate 0.6 x 0.3 m, t = 5 mm, 24 x 12 S4
+#              (CalculiX: one layer of C3D8I bricks; carbody: MITC4 shells)
+#   frame.inp  table frame of 8 members, RECT 0.04 x 0.06 m, 10 B31 per member
+#              (CalculiX: C3D8I bricks; carbody: Timoshenko beams, Cowper shear factor)
+#   chain.inp  30 MASS elements of 4 kg on SPRINGA springs of 2e5 N/m, fixed at one end
+#              (both: the exact discrete chain)
+#
+# Usage: validation/calculix/run.sh [carbody executable]   (default: ../../build/carbody)
+# Installs calculix-ccx with apt-get when ccx is missing (as root, else through sudo). The unit
+# tests do not depend on ccx; this script is run by hand or by a CI job that allows apt.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+carbody="${1:-${CARBODY:-$here/../../build/carbody}}"
+tolerance="${TOLERANCE:-0.01}"
+if [ ! -x "$carbody" ]; then
+  echo "run.sh: carbody executable not found at '$carbody' (build it or pass its path)" >&2
+  exit 2
+fi
+if ! command -v ccx > /dev/null 2>&1; then
+  echo "run.sh: ccx not found, installing calculix-ccx" >&2
+  if [ "$(id -u)" -eq 0 ]; then
+    apt-get install -y calculix-ccx >&2 || { apt-get update >&2 && apt-get install -y calculix-ccx >&2; }
+  else
+    sudo apt-get install -y calculix-ccx >&2 || { sudo apt-get update >&2 && sudo apt-get install -y calculix-ccx >&2; }
+  fi
+fi
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+models=(plate frame chain)
+export OMP_NUM_THREADS=1  # shared machines: one core for ccx
+for model in "${models[@]}"; do
+  cp "$here/$model.inp" "$work/"
+  if ! (cd "$work" && ccx -i "$model" > "$model.ccx.log" 2>&1); then
+    echo "run.sh: ccx failed on $model.inp; its log:" >&2
+    tail -20 "$work/$model.ccx.log" >&2
+    exit 3
+  fi
+  if ! "$carbody" solve "$work/$model.inp" --out "$work/$model.carbody" -q 2> "$work/$model.carbody.log"; then
+    echo "run.sh: carbody failed on $model.inp; its log:" >&2
+    tail -20 "$work/$model.carbody.log" >&2
+    exit 3
+  fi
+done
+
+ccx_version="$( (ccx -v 2> /dev/null || true) | grep -i version | head -1 | sed "s/^ *//" || true)"
+python3 - "$work" "$tolerance" "$ccx_version" "${models[@]}" << 'PYTHON'
+import json, re, sys
+
+work, tolerance, version, models = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4:]
+
+def ccx_frequencies(path):
+    """Cycles/time column of the last EIGENVALUE OUTPUT table of a ccx .dat file."""
+    lines = open(path).read().splitlines()
+    starts = [i for i, l in enumerate(lines) if "E I G E N V A L U E   O U T P U T" in l]
+    values = []
+    for line in lines[starts[-1] + 1:]:
+        fields = line.split()
+        if len(fields) == 5 and re.fullmatch(r"\d+", fields[0]):
+            values.append(float(fields[3]))
+        elif values and not line.strip():
+            break
+    return values
+
+print(f"CalculiX: {version or 'ccx'}; tolerance {100 * tolerance:g} %\n")
+print("| model | mode | CalculiX [Hz] | carbody [Hz] | difference |")
+print("|---|---:|---:|---:|---:|")
+failed = []
+for model in models:
+    reference = ccx_frequencies(f"{work}/{model}.dat")
+    summary = json.load(open(f"{work}/{model}.carbody/summary.json"))
+    computed = summary["frequencies_hz"]
+    n = min(len(reference), len(computed))
+    worst = 0.0
+    for i in range(n):
+        difference = (computed[i] - reference[i]) / reference[i]
+        worst = max(worst, abs(difference))
+        print(f"| {model} | {i + 1} | {reference[i]:.4f} | {computed[i]:.4f} | {100 * difference:+.3f} % |")
+    if n == 0 or worst > tolerance:
+        failed.append(f"{model} (max {100 * worst:.2f} %, {n} modes compared)")
+    print(f"| {model} | max | | | {100 * worst:.3f} % |")
+if failed:
+    print("\nabove tolerance: " + ", ".join(failed))
+    sys.exit(1)
+print(f"\nall models within {100 * tolerance:g} %")
+PYTHON
