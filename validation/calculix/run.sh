@@ -4,12 +4,16 @@
 # SAME .inp file, and the natural frequencies are compared mode by mode (sorted). Prints a Markdown
 # table and exits 1 when a model differs by more than the tolerance (1 %, issue 7).
 #
-#   plate.inp  cantilever steel plate 0.6 x 0.3 m, t = 5 mm, 24 x 12 S4
-#              (CalculiX: one layer of C3D8I bricks; carbody: MITC4 shells)
-#   frame.inp  table frame of 8 members, RECT 0.04 x 0.06 m, 10 B31 per member
-#              (CalculiX: C3D8I bricks; carbody: Timoshenko beams, Cowper shear factor)
-#   chain.inp  30 MASS elements of 4 kg on SPRINGA springs of 2e5 N/m, fixed at one end
-#              (both: the exact discrete chain)
+#   plate.inp       cantilever steel plate 0.6 x 0.3 m, t = 5 mm, 24 x 12 S4
+#                   (CalculiX: one layer of C3D8I bricks; carbody: MITC4 shells)
+#   cantilever.inp  steel cantilever 2 m, RECT 0.04 x 0.06 m, 80 B31; the bending modes below the
+#                   first torsion mode (CalculiX: C3D8I bricks; carbody: Timoshenko beams)
+#   chain.inp       30 MASS elements of 4 kg on SPRINGA springs of 2e5 N/m, fixed at one end
+#                   (both: the exact discrete chain)
+#   frame.inp       table frame of 8 members, RECT 0.04 x 0.06 m, 40 B31 per member: listed for
+#                   information, NOT gated: CalculiX's one brick across the section is 18 % stiff in
+#                   torsion (see validation/README.md), which shifts the modes where the members twist
+# cantilever.inp and frame.inp are written by make_beam_models.py.
 #
 # Usage: validation/calculix/run.sh [carbody executable]   (default: ../../build/carbody)
 # Installs calculix-ccx with apt-get when ccx is missing (as root, else through sudo). The unit
@@ -34,7 +38,8 @@ fi
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-models=(plate frame chain)
+models=(plate cantilever chain frame)
+informational="frame"  # compared, not gated (see above)
 export OMP_NUM_THREADS=1  # shared machines: one core for ccx
 for model in "${models[@]}"; do
   cp "$here/$model.inp" "$work/"
@@ -51,10 +56,11 @@ for model in "${models[@]}"; do
 done
 
 ccx_version="$( (ccx -v 2> /dev/null || true) | grep -i version | head -1 | sed "s/^ *//" || true)"
-python3 - "$work" "$tolerance" "$ccx_version" "${models[@]}" << 'PYTHON'
+python3 - "$work" "$tolerance" "$ccx_version" "$informational" "${models[@]}" << 'PYTHON'
 import json, re, sys
 
-work, tolerance, version, models = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4:]
+work, tolerance, version, informational, models = (sys.argv[1], float(sys.argv[2]), sys.argv[3],
+                                                  sys.argv[4].split(), sys.argv[5:])
 
 def ccx_frequencies(path):
     """Cycles/time column of the last EIGENVALUE OUTPUT table of a ccx .dat file."""
@@ -83,11 +89,14 @@ for model in models:
         difference = (computed[i] - reference[i]) / reference[i]
         worst = max(worst, abs(difference))
         print(f"| {model} | {i + 1} | {reference[i]:.4f} | {computed[i]:.4f} | {100 * difference:+.3f} % |")
+    if model in informational:
+        print(f"| {model} | max | | | {100 * worst:.3f} % (information, not gated) |")
+        continue
     if n == 0 or worst > tolerance:
         failed.append(f"{model} (max {100 * worst:.2f} %, {n} modes compared)")
     print(f"| {model} | max | | | {100 * worst:.3f} % |")
 if failed:
     print("\nabove tolerance: " + ", ".join(failed))
     sys.exit(1)
-print(f"\nall models within {100 * tolerance:g} %")
+print(f"\nall gated models within {100 * tolerance:g} %")
 PYTHON
