@@ -7,9 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "../support/msh_writer.hpp"
@@ -286,4 +290,88 @@ TEST(InpReader, SpringMassChainMatchesTheExactChain) {
     const double omega = 2.0 * std::sqrt(k / m) * std::sin((2 * j - 1) * kPi / (2.0 * (2 * 5 + 1)));
     EXPECT_NEAR(frequency_hz(o.modal.omega2(j - 1)), omega / (2 * kPi), 1e-9 * omega) << "mode " << j;
   }
+}
+
+// --- `carbody solve DECK`: the reader is picked from the extension -----------------------------
+
+namespace {
+
+struct DeckRun {
+  int exit_code;
+  std::string output;  // stdout + stderr
+};
+
+DeckRun run_carbody(const std::string& dir, const std::string& arguments) {
+  const std::string log = dir + "/run.log";
+  const int status = std::system((std::string(CARBODY_BINARY) + " " + arguments + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A 1-DOF oscillator: k = 4π² · 100 N/m (k in N/mm for mm-t-s), m = 1 kg → f = √(k/m)/2π = 10 Hz
+/// exactly; the other DOFs of the mass node are fixed.
+std::string oscillator_inp(double k, double m) {
+  std::ostringstream deck;
+  deck.precision(17);
+  deck << "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n*ELEMENT, TYPE=SPRINGA, ELSET=K\n1, 1, 2\n*ELEMENT, TYPE=MASS, ELSET=M\n2, 2\n"
+       << "*SPRING, ELSET=K\n\n" << k << "\n*MASS, ELSET=M\n" << m << "\n*BOUNDARY\n1, 1, 3\n2, 2, 3\n"
+       << "*STEP\n*FREQUENCY\n3, , 20\n*NODE PRINT\nU\n*END STEP\n";
+  return deck.str();
+}
+
+}  // namespace
+
+TEST(DeckCli, InpAndBdfByExtensionWithUnitsNotesAndExactFrequency) {
+  const std::string dir = fresh_directory("deck_cli_ok");
+  const double k_si = 4.0 * kPi * kPi * 100.0;  // N/m, m = 1 kg: 10 Hz
+  write_text(dir + "/si.inp", oscillator_inp(k_si, 1.0));
+  write_text(dir + "/mm.inp", oscillator_inp(k_si * 1e-3, 1e-3));  // N/mm and tonne
+  write_text(dir + "/osc.nas", "CELAS2,1," + std::to_string(k_si) + ",2,1\nCONM2,2,2,,1.\nGRID,2,,1.,0.,0.,,23456\n"
+                                   "EIGRL,1,,20.\nFOOBAR,1\n");
+  for (const std::string name : {"si.inp", "mm.inp", "osc.nas"}) {
+    const std::string units = name == "mm.inp" ? " --units mm-t-s" : "";
+    const DeckRun run = run_carbody(dir, "solve " + dir + "/" + name + units + " --out " + dir + "/out_" + name);
+    ASSERT_EQ(run.exit_code, 0) << name << ": " << run.output;
+    const std::string summary = file_text(dir + "/out_" + name + "/summary.json");
+    EXPECT_NE(summary.find(name == "mm.inp" ? "\"input\": \"mm-t-s\"" : "\"input\": \"SI\""), std::string::npos)
+        << name << ": " << summary;
+    std::ifstream csv(dir + "/out_" + name + "/modes.csv");
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    const double f = std::stod(row.substr(row.find(',') + 1));
+    EXPECT_NEAR(f, 10.0, 1e-6) << name << ": " << row;
+    if (name == "osc.nas") {
+      EXPECT_NE(run.output.find("unknown card FOOBAR"), std::string::npos) << run.output;
+    }
+    if (name == "si.inp") {
+      EXPECT_NE(run.output.find("*NODE PRINT"), std::string::npos) << run.output;
+    }
+  }
+}
+
+TEST(DeckCli, BadDecksExitWithCode2NamingFileLineAndCard) {
+  const std::string dir = fresh_directory("deck_cli_bad");
+  write_text(dir + "/bad.bdf", "GRID,1,,0.,0.,0.\nGRID,2,,1.,x,0.\n");
+  DeckRun run = run_carbody(dir, "solve " + dir + "/bad.bdf --out " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("bad.bdf:2: GRID 2"), std::string::npos) << run.output;
+  write_text(dir + "/bad.inp", "*NODE\n1, 0, 0, 0\n*ELEMENT, TYPE=C3D20, ELSET=E\n1, 1\n");
+  run = run_carbody(dir, "solve " + dir + "/bad.inp --out " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("bad.inp:3: *ELEMENT"), std::string::npos) << run.output;
+  write_text(dir + "/model.txt", "GRID,1\n");
+  run = run_carbody(dir, "solve " + dir + "/model.txt");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("expected .yaml, .yml, .inp, .bdf, .nas or .dat"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
