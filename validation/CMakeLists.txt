@@ -10,3 +10,11 @@ foreach(case beam_free_free beam_cantilever two_dof_chain
                    ${CMAKE_CURRENT_SOURCE_DIR}/${case})
   set_tests_properties(validation_${case} PROPERTIES LABELS validation)
 endforeach()
+
+# Deck readers: the CalculiX cross-check (installs calculix-ccx when ccx is missing) and the
+# Nastran/MYSTRAN peer decks (../shared/peer-decks or $CARBODY_PEER_DECKS).
+add_test(NAME validation_calculix_cross_check
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix/run.sh $<TARGET_FILE:carbody>)
+add_test(NAME validation_nastran_peer_decks
+         COMMAND ${CARBODY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/peer_decks/run.py --carbody $<TARGET_FILE:carbody>)
+set_tests_properties(validation_calculix_cross_check validation_nastran_peer_decks PROPERTIES LABELS validation)

@@ -76,7 +76,7 @@ def ccx_frequencies(path):
     return values
 
 print(f"CalculiX: {version or 'ccx'}; tolerance {100 * tolerance:g} %\n")
-print("| model | mode | CalculiX [Hz] | carbody [Hz] | difference |")
+print("| model | mode | reference = CalculiX [Hz] | carbody [Hz] | error |")
 print("|---|---:|---:|---:|---:|")
 failed = []
 for model in models:
