@@ -296,6 +296,24 @@ TEST(BdfReader, Conm2Conm1AndCmass2WithWtmass) {
   EXPECT_EQ(model.point_masses[3].node, model.mesh.find_node(1));
 }
 
+// CMASS1 takes its mass from PMASS (several PID/M pairs on one card); the scalar masses of a grid
+// are summed into one point mass (× WTMASS). A scalar mass between two grids is an error.
+TEST(BdfReader, Cmass1WithPmassSummedPerGridAndCoupledScalarMassRejected) {
+  std::string deck = std::string(kBar) + "PARAM,WTMASS,0.1\nPARAM,COUPMASS,1\n";  // no lumped CBAR masses
+  deck += "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\n";
+  deck += "PMASS,20,30.,21,5.\nCMASS1,7,20,2,1\nCMASS1,8,20,2,2\nCMASS1,9,20,2,3\nCMASS1,10,21,2,4\n";
+  const Model model = read_deck("cmass1", deck);
+  ASSERT_EQ(model.point_masses.size(), 1u);
+  EXPECT_EQ(model.point_masses[0].node, model.mesh.find_node(2));
+  EXPECT_DOUBLE_EQ(model.point_masses[0].mass, 3.0);           // 30 × WTMASS
+  EXPECT_DOUBLE_EQ(model.point_masses[0].inertia(0, 0), 0.5);  // component 4: I about x
+  EXPECT_DOUBLE_EQ(model.point_masses[0].inertia(1, 1), 0.0);
+  const std::string error = read_error("cmass1_coupled", std::string(kBar) + "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
+                                       "CBAR,1,1,1,2,0.,1.,0.\nPMASS,20,30.\nCMASS1,7,20,1,1,2,1\n");
+  EXPECT_NE(error.find("deck.bdf:7: CMASS1 7"), std::string::npos) << error;
+  EXPECT_NE(error.find("only grounded scalar masses"), std::string::npos) << error;
+}
+
 // Without PARAM COUPMASS Nastran lumps a CBAR's mass half to each end (translation only) and a
 // CBEAM's also with half its torsional inertia; the reader reproduces that with point masses.
 TEST(BdfReader, LumpedMassOfCbarAndCbeamAsNastranLumpsIt) {

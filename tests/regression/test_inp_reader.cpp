@@ -218,6 +218,26 @@ TEST(InpReader, TransformCylindricalBoundaryAndIncludeAndFrequencyStep) {
   EXPECT_TRUE(has_note(model, "skipped 1 *NODE FILE"));
 }
 
+// S4R is read as carbody's MITC4 (with a note) and gives the same model as S4; the *BOUNDARY
+// type keywords fix Abaqus's DOF sets: PINNED 1-3, XSYMM 1,5,6, YASYMM 1,3,5, ZSYMM 3,4,5.
+TEST(InpReader, S4rAndBoundaryTypeKeywords) {
+  const std::string nodes = "*NODE,NSET=ALL\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n";
+  const std::string rest = std::string(kSteel) + "*SHELL SECTION,ELSET=P,MATERIAL=STEEL\n0.01\n"
+                           "*BOUNDARY\n1,PINNED\n2,XSYMM\n3,YASYMM\n4,ZSYMM\n";
+  const Model s4r = read_deck("s4r", nodes + "*ELEMENT,TYPE=S4R,ELSET=P\n1,1,2,3,4\n" + rest);
+  const Model s4 = read_deck("s4", nodes + "*ELEMENT,TYPE=S4,ELSET=P\n1,1,2,3,4\n" + rest);
+  EXPECT_TRUE(has_note(s4r, "S4R is modelled with carbody's full-integration MITC4"));
+  ASSERT_EQ(s4r.shells.size(), 1u);
+  EXPECT_EQ(s4r.mesh.cell(0).type, CellType::Quad4);
+  EXPECT_EQ(s4r.shells[0].section.thickness, s4.shells[0].section.thickness);
+  const std::vector<std::pair<int, std::string>> expected = {{0, "111000"}, {1, "100011"}, {2, "101010"}, {3, "001110"}};
+  for (const auto& [node, flags] : expected) {
+    for (int dof = 0; dof < 6; ++dof) {
+      EXPECT_EQ(support_fixing(s4r, node, dof) != nullptr, flags[dof] == '1') << "node " << node + 1 << " dof " << dof + 1;
+    }
+  }
+}
+
 TEST(InpReader, ErrorsNameTheFileLineAndKeyword) {
   const std::string nodes = "*NODE\n1,0,0,0\n2,1,0,0\n";
   std::string error = read_error("err_type", nodes + "*ELEMENT,TYPE=C3D8,ELSET=E\n1,1,2,1,2,1,2,1,2\n");
