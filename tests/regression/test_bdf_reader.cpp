@@ -511,6 +511,77 @@ TEST(BdfReader, TheSameFrameAsBdfAndInpGivesTheSameModes) {
   EXPECT_NEAR(bdf.mass.mass, inp.mass.mass, 1e-9 * bdf.mass.mass);
 }
 
+// A second twin, in mm-t-s: a clamped 2 × 2 CQUAD4 plate with an RBE3 (*DISTRIBUTING COUPLING)
+// carrying a 50 kg mass, an RBE2 (*KINEMATIC COUPLING) to a 20 kg mass on a grounded spring
+// (CELAS2 / SPRING1), consistent mass in both.
+namespace {
+
+const char* kPlateGrids[] = {"1,0,0,0", "2,500,0,0", "3,1000,0,0", "4,0,500,0", "5,500,500,0", "6,1000,500,0",
+                             "7,0,1000,0", "8,500,1000,0", "9,1000,1000,0", "10,500,500,200", "11,1200,500,0"};
+const char* kPlateQuads[] = {"1,1,2,5,4", "2,2,3,6,5", "3,4,5,8,7", "4,5,6,9,8"};
+
+std::string coupled_plate_bdf() {
+  std::string deck = "SOL 103\nCEND\nSPC = 1\nMETHOD = 1\nBEGIN BULK\nEIGRL,1,,,12\nPARAM,COUPMASS,1\n"
+                     "MAT1,1,210000.,,0.3,7.85-9\nPSHELL,1,1,3.,1,,1\n";
+  for (const char* g : kPlateGrids) {
+    std::string fields = g;
+    const std::size_t comma = fields.find(',');
+    deck += "GRID," + fields.substr(0, comma) + "," + fields.substr(comma) + "\n";  // GRID,ID,,X,Y,Z
+  }
+  for (const char* q : kPlateQuads) {
+    std::string fields = q;
+    const std::size_t comma = fields.find(',');
+    deck += "CQUAD4," + fields.substr(0, comma) + ",1" + fields.substr(comma) + "\n";  // CQUAD4,EID,PID,G1..G4
+  }
+  deck += "CONM2,20,10,,0.05\nCONM2,21,11,,0.02\nCELAS2,22,50.,11,3\n";
+  deck += "RBE3,23,,10,123456,1.,123,2,8\n,2.,123,5\n";  // weights 1 (grids 2, 8) and 2 (grid 5)
+  deck += "RBE2,24,11,123456,3,6,9\nSPC1,1,123456,1,4,7\nENDDATA\n";
+  return deck;
+}
+
+std::string coupled_plate_inp() {
+  std::string deck = "*NODE\n";
+  for (const char* g : kPlateGrids) deck += std::string(g) + "\n";
+  deck += "*ELEMENT,TYPE=S4,ELSET=PLATE\n";
+  for (const char* q : kPlateQuads) deck += std::string(q) + "\n";
+  deck += "*ELEMENT,TYPE=MASS,ELSET=M10\n20,10\n*ELEMENT,TYPE=MASS,ELSET=M11\n21,11\n"
+          "*ELEMENT,TYPE=SPRING1,ELSET=K\n22,11\n*ELEMENT,TYPE=DCOUP3D,ELSET=D\n23,10\n"
+          "*MATERIAL,NAME=STEEL\n*ELASTIC\n210000.,0.3\n*DENSITY\n7.85e-9\n"
+          "*SHELL SECTION,ELSET=PLATE,MATERIAL=STEEL\n3.\n"
+          "*MASS,ELSET=M10\n0.05\n*MASS,ELSET=M11\n0.02\n*SPRING,ELSET=K\n3\n50.\n"
+          "*DISTRIBUTING COUPLING,ELSET=D\n2,1.\n5,2.\n8,1.\n"
+          "*NSET,NSET=EDGE\n3,6,9\n*KINEMATIC COUPLING,REF NODE=11\nEDGE,1,6\n"
+          "*BOUNDARY\n1,1,6\n4,1,6\n7,1,6\n*STEP\n*FREQUENCY\n12\n*END STEP\n";
+  return deck;
+}
+
+}  // namespace
+
+TEST(BdfReader, TheSameCoupledPlateAsBdfAndInpInMillimetresGivesTheSameModes) {
+  const std::string dir = fresh_directory("bdf_inp_twin_mm");
+  write_text(dir + "/plate.bdf", coupled_plate_bdf());
+  write_text(dir + "/plate.inp", coupled_plate_inp());
+  Model bdf_model = read_model(dir + "/plate.bdf", "mm-t-s");
+  Model inp_model = read_model(dir + "/plate.inp", "mm-t-s");
+  ASSERT_EQ(bdf_model.rigid_links.size(), 2u);
+  ASSERT_EQ(inp_model.rigid_links.size(), 2u);
+  for (Model* m : {&bdf_model, &inp_model}) m->analysis.fmax_hz = 3000.0;
+  const SolveOutcome bdf = solve_model(bdf_model, false);
+  const SolveOutcome inp = solve_model(inp_model, false);
+  ASSERT_EQ(bdf.status, "ok") << bdf.message;
+  ASSERT_EQ(inp.status, "ok") << inp.message;
+  ASSERT_GE(bdf.modal.n_modes(), 5);
+  ASSERT_EQ(bdf.modal.n_modes(), inp.modal.n_modes());
+  for (int i = 0; i < bdf.modal.n_modes(); ++i) {
+    EXPECT_NEAR(frequency_hz(bdf.modal.omega2(i)), frequency_hz(inp.modal.omega2(i)),
+                1e-9 * frequency_hz(bdf.modal.omega2(i)))
+        << "mode " << i + 1;
+  }
+  // 1 m² × 3 mm of steel + 50 kg + 20 kg, in kg (SI inside the model).
+  EXPECT_NEAR(bdf.mass.mass, 7850.0 * 3e-3 + 70.0, 1e-9 * bdf.mass.mass);
+  EXPECT_NEAR(inp.mass.mass, bdf.mass.mass, 1e-9 * bdf.mass.mass);
+}
+
 // --- peer decks ------------------------------------------------------------------------------------
 
 namespace {
