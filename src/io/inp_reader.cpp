@@ -881,6 +881,27 @@ private:
             weights.push_back(w);
           }
         }
+        // CalculiX: the reference node's translations are the weighted mean of the coupling nodes'
+        // translations, "the coordinates of this node are immaterial" (ccx manual, *DISTRIBUTING
+        // COUPLING). carbody's RBE3 adds the fitted rotation times the arm from the weighted
+        // centroid, so the reference node is placed at that centroid, where the two agree.
+        Vec3 centroid = Vec3::Zero();
+        double total = 0.0;
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+          centroid += weights[i] * m_model.mesh.coordinates(nodes[i]);
+          total += weights[i];
+        }
+        CARBODY_REQUIRE(!nodes.empty() && total > 0.0, block.where() << ": the weights must have a positive sum");
+        centroid /= total;
+        const Vec3 moved = centroid - m_model.mesh.coordinates(ref);
+        if (moved.norm() > 1e-12 * (1.0 + centroid.norm())) {
+          m_model.mesh.set_coordinates(ref, centroid);
+          std::ostringstream note;
+          note << block.where() << ": reference node " << m_model.mesh.node_id(ref)
+               << " placed at the weighted centroid of its coupling nodes (moved by " << moved.norm()
+               << " m): CalculiX takes its translations as their weighted mean, whatever its coordinates";
+          m_notes.push_back(note.str());
+        }
         add_rbe3("*DISTRIBUTING COUPLING@" + location(block.file, block.line), ref, nodes, weights);
       }
     }

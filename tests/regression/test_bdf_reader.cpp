@@ -512,12 +512,13 @@ TEST(BdfReader, TheSameFrameAsBdfAndInpGivesTheSameModes) {
 }
 
 // A second twin, in mm-t-s: a clamped 2 × 2 CQUAD4 plate with an RBE3 (*DISTRIBUTING COUPLING)
-// carrying a 50 kg mass, an RBE2 (*KINEMATIC COUPLING) to a 20 kg mass on a grounded spring
+// carrying a 50 kg mass (its reference at the weighted centroid, where CalculiX's weighted mean of
+// translations and Nastran's RBE3 agree), an RBE2 (*KINEMATIC COUPLING) to a 20 kg mass on a grounded spring
 // (CELAS2 / SPRING1), consistent mass in both.
 namespace {
 
 const char* kPlateGrids[] = {"1,0,0,0", "2,500,0,0", "3,1000,0,0", "4,0,500,0", "5,500,500,0", "6,1000,500,0",
-                             "7,0,1000,0", "8,500,1000,0", "9,1000,1000,0", "10,500,500,200", "11,1200,500,0"};
+                             "7,0,1000,0", "8,500,1000,0", "9,1000,1000,0", "10,500,500,0", "11,1200,500,0"};
 const char* kPlateQuads[] = {"1,1,2,5,4", "2,2,3,6,5", "3,4,5,8,7", "4,5,6,9,8"};
 
 std::string coupled_plate_bdf() {

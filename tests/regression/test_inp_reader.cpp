@@ -191,6 +191,11 @@ TEST(InpReader, RigidBodyKinematicAndDistributingCouplingsAndSurfaces) {
   EXPECT_EQ(distributing.type, RigidLinkType::Rbe3);
   EXPECT_EQ(distributing.master, model.mesh.find_node(12));
   EXPECT_EQ(distributing.weights, (std::vector<double>{1.0, 2.0, 1.0}));
+  // CalculiX: the DCOUP3D reference's translations are the weighted mean of the coupling nodes',
+  // whatever its coordinates: it is placed at their weighted centroid ((0,0,0) + 2 (1,0,0) + (1,1,0)) / 4.
+  EXPECT_TRUE(model.mesh.coordinates(model.mesh.find_node(12)).isApprox(Vec3(0.75, 0.25, 0.0), 1e-15));
+  EXPECT_TRUE(has_note(model, "reference node 12 placed at the weighted centroid"));
+  EXPECT_TRUE(model.mesh.coordinates(model.mesh.find_node(14)).isApprox(Vec3(0.5, 0.5, 4.0)));  // *COUPLING: kept
   EXPECT_EQ(model.rigid_links[3].type, RigidLinkType::Rbe3);
   EXPECT_EQ(model.rigid_links[3].nodes.size(), 4u);
   const int ref = model.mesh.find_node(10);

@@ -25,7 +25,11 @@
 ///    the node's *TRANSFORM frame (TYPE=R or C; skew components as in bdf_reader.hpp).
 ///  - *RIGID BODY (NSET/ELSET, REF NODE, ROT NODE; boundaries on the ROT NODE act on the REF NODE
 ///    rotations) and *KINEMATIC COUPLING, *COUPLING + *KINEMATIC → RBE2; *COUPLING + *DISTRIBUTING
-///    and *DISTRIBUTING COUPLING (DCOUP3D) → RBE3. *SURFACE TYPE=NODE, or TYPE=ELEMENT on shell
+///    and *DISTRIBUTING COUPLING (DCOUP3D) → RBE3. *DISTRIBUTING COUPLING follows CalculiX: the
+///    reference node's translations are the weighted mean of the coupling nodes' translations and
+///    its coordinates are immaterial, so the reader places it at the weighted centroid (noted),
+///    where RBE3 gives exactly that mean (Abaqus' DCOUP3D would keep the position and the arm;
+///    *COUPLING + *DISTRIBUTING keeps it). *SURFACE TYPE=NODE, or TYPE=ELEMENT on shell
 ///    faces (SPOS, SNEG, S1, S2: all nodes of the elements).
 ///  - *STEP / *FREQUENCY: number of modes → max_modes, upper frequency → fmax (the first
 ///    *FREQUENCY step).

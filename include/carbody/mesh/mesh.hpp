@@ -49,6 +49,8 @@ public:
   int n_nodes() const { return static_cast<int>(m_coordinates.size()); }
   int n_cells() const { return static_cast<int>(m_cells.size()); }
   const Vec3& coordinates(int node) const { return m_coordinates[node]; }
+  /// Moves a node (readers whose format defines a node's position by other nodes).
+  void set_coordinates(int node, const Vec3& x) { m_coordinates[node] = x; }
   long node_id(int node) const { return m_node_ids[node]; }
   /// Index of the node with external id `id`, or -1.
   int find_node(long id) const;

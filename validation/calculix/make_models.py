@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""Writes the two B31 models of the CalculiX cross-check (run.sh): cantilever.inp and frame.inp.
+"""Writes three models of the CalculiX cross-check (run.sh): cantilever.inp and frame.inp (B31),
+and coupled.inp (plate.inp with two couplings and point masses).
 
 Both are steel (E = 2.1e11 Pa, nu = 0.3, rho = 7850 kg/m^3) with a RECT 0.04 (n1) x 0.06 (n2) m
 section. The meshes are fine (80 elements on the cantilever, 40 per frame member) because
 CalculiX expands each B31 into one C3D8I brick per element: with 10 elements per member its
 linear bricks are 1-3 % stiff in the higher bending modes (measured, see validation/README.md).
 
-usage: python3 make_beam_models.py   (writes the files next to this script)
+coupled.inp: plate.inp plus a 1.5 kg MASS on a reference node 0.1 m beyond the free edge, tied by
+*COUPLING + *KINEMATIC (DOFs 1-3: CalculiX's maximum; the reference's rotation still enters) to the
+two last node rows (a line alone would leave the rotation about it massless: a mechanism), and a
+2 kg MASS on a *DISTRIBUTING COUPLING (DCOUP3D) reference averaging 4 nodes with weights 1, 2, 2, 1.
+
+usage: python3 make_models.py   (writes the files next to this script)
 """
 import os
 
@@ -73,7 +79,25 @@ def frame(n=40, height=1.5, a=2.0, b=1.0):
     return "\n".join(lines) + "\n"
 
 
+def coupled():
+    with open(os.path.join(HERE, "plate.inp")) as f:
+        plate = f.read()
+    head, rest = plate.split("*MATERIAL", 1)
+    head = head.replace("** Cantilever steel plate", "** Coupled plate (make_models.py): the cantilever steel plate", 1)
+    tip = "25, 50, 75, 100, 125, 150, 175, 200, 225, 250, 275, 300, 325"
+    inner = "24, 49, 74, 99, 124, 149, 174, 199, 224, 249, 274, 299, 324"
+    head += ("*NODE, NSET=REFS\n1001, 0.7, 0.15, 0.05\n1002, 0.3, 0.15, 0.08\n"
+             "*ELEMENT, TYPE=MASS, ELSET=TIPMASS\n2001, 1001\n*ELEMENT, TYPE=MASS, ELSET=MIDMASS\n2002, 1002\n"
+             "*ELEMENT, TYPE=DCOUP3D, ELSET=DC\n2003, 1002\n"
+             f"*NSET, NSET=TIP\n{tip}\n{inner}\n")
+    couplings = ("*MASS, ELSET=TIPMASS\n1.5\n*MASS, ELSET=MIDMASS\n2.0\n"
+                 "*SURFACE, NAME=TIPS, TYPE=NODE\nTIP\n"
+                 "*COUPLING, REF NODE=1001, SURFACE=TIPS, CONSTRAINT NAME=C1\n*KINEMATIC\n1, 3\n"
+                 "*DISTRIBUTING COUPLING, ELSET=DC\n161, 1.\n163, 2.\n211, 2.\n213, 1.\n")
+    return head + "*MATERIAL" + rest.replace("*BOUNDARY", couplings + "*BOUNDARY", 1)
+
+
 if __name__ == "__main__":
-    for name, text in (("cantilever.inp", cantilever()), ("frame.inp", frame())):
+    for name, text in (("cantilever.inp", cantilever()), ("frame.inp", frame()), ("coupled.inp", coupled())):
         with open(os.path.join(HERE, name), "w") as f:
             f.write(text)
