@@ -112,7 +112,7 @@ private:
   std::string m_file;
 };
 
-void read_shell_regions(const ParameterReader& reader, const YAML::Node& node, CoachParameters& p) {
+void read_shell_regions(const ParameterReader& reader, const YAML::Node& node, CoachParameters& params) {
   reader.check_keys(node, "shells", {kShellRegions[0], kShellRegions[1], kShellRegions[2], kShellRegions[3]});
   for (const char* name : kShellRegions) {
     const std::string what = std::string("shells.") + name;
@@ -122,11 +122,11 @@ void read_shell_regions(const ParameterReader& reader, const YAML::Node& node, C
     region.thickness = reader.required_number(entry, "thickness", what);
     region.bending_thickness = reader.number(entry, "bending_thickness", what, 0.0);
     region.nonstructural_mass = reader.number(entry, "nonstructural_mass", what, 0.0);
-    p.shells[name] = region;
+    params.shells[name] = region;
   }
 }
 
-void read_beam_sections(const ParameterReader& reader, const YAML::Node& node, CoachParameters& p) {
+void read_beam_sections(const ParameterReader& reader, const YAML::Node& node, CoachParameters& params) {
   const auto& known = beam_group_names();
   reader.check_keys(node, "beams", std::set<std::string>(known.begin(), known.end()));
   for (const auto& entry : node) {
@@ -139,11 +139,11 @@ void read_beam_sections(const ParameterReader& reader, const YAML::Node& node, C
     section.Iz = reader.required_number(entry.second, "Iz", what);
     section.J = reader.required_number(entry.second, "J", what);
     section.nonstructural_mass = reader.number(entry.second, "nonstructural_mass", what, 0.0);
-    p.beams[name] = section;
+    params.beams[name] = section;
   }
 }
 
-void read_equipment(const ParameterReader& reader, const YAML::Node& list, CoachParameters& p) {
+void read_equipment(const ParameterReader& reader, const YAML::Node& list, CoachParameters& params) {
   CARBODY_REQUIRE(list.IsSequence(), reader.where(list) << ": equipment must be a list of items");
   for (const auto& entry : list) {
     const std::string what = "equipment item at " + reader.where(entry);
@@ -166,7 +166,7 @@ void read_equipment(const ParameterReader& reader, const YAML::Node& list, Coach
     if (entry["mount_stiffness"]) item.mount_stiffness = reader.vector<3>(entry["mount_stiffness"], what + ".mount_stiffness");
     item.lateral_ratio = reader.number(entry, "lateral_ratio", what, item.lateral_ratio);
     item.longitudinal_ratio = reader.number(entry, "longitudinal_ratio", what, item.longitudinal_ratio);
-    p.equipment.push_back(item);
+    params.equipment.push_back(item);
   }
 }
 
@@ -218,83 +218,83 @@ struct Stations {
 void check_spacing(const std::vector<double>& stations, const char* axis, std::vector<std::string>& problems) {
   for (std::size_t i = 1; i < stations.size(); ++i) {
     if (stations[i] - stations[i - 1] < kMinStationSpacing) {
-      std::ostringstream s;
-      s << axis << "-stations " << stations[i - 1] << " and " << stations[i] << " m are closer than "
+      std::ostringstream text;
+      text << axis << "-stations " << stations[i - 1] << " and " << stations[i] << " m are closer than "
         << kMinStationSpacing << " m (they would make sliver elements): move a window, door, frame, "
         << "cross bearer or equipment mount";
-      problems.push_back(s.str());
+      problems.push_back(text.str());
     }
   }
 }
 
-Stations build_stations(const CoachParameters& p, std::vector<std::string>& problems) {
-  Stations s;
-  const double half_length = 0.5 * p.length, half_width = 0.5 * p.width;
+Stations build_stations(const CoachParameters& params, std::vector<std::string>& problems) {
+  Stations stations;
+  const double half_length = 0.5 * params.length, half_width = 0.5 * params.width;
   // Windows centred on x = 0 at the pitch, plus the extra (lavatory) windows.
   std::vector<double> window_centres;
-  for (int k = 0; k < p.window_count; ++k) window_centres.push_back((k - 0.5 * (p.window_count - 1)) * p.window_pitch);
-  for (double c : window_centres) s.windows.push_back({c - 0.5 * p.window_width, c + 0.5 * p.window_width, p.window_sill, p.window_top});
-  for (double c : mirrored(p.extra_windows_x)) {
-    s.windows.push_back({c - 0.5 * p.extra_window_width, c + 0.5 * p.extra_window_width, p.window_sill, p.window_top});
+  for (int k = 0; k < params.window_count; ++k) window_centres.push_back((k - 0.5 * (params.window_count - 1)) * params.window_pitch);
+  for (double c : window_centres) stations.windows.push_back({c - 0.5 * params.window_width, c + 0.5 * params.window_width, params.window_sill, params.window_top});
+  for (double c : mirrored(params.extra_windows_x)) {
+    stations.windows.push_back({c - 0.5 * params.extra_window_width, c + 0.5 * params.extra_window_width, params.window_sill, params.window_top});
   }
-  for (const auto& w : s.windows) {
-    s.side_openings.push_back(w);
-    s.window_edges_x.push_back(w.x0);
-    s.window_edges_x.push_back(w.x1);
+  for (const auto& window : stations.windows) {
+    stations.side_openings.push_back(window);
+    stations.window_edges_x.push_back(window.x0);
+    stations.window_edges_x.push_back(window.x1);
   }
   for (double sign : {-1.0, 1.0}) {
-    const double outer = sign * (half_length - p.door_end_distance);
-    const double inner = sign * (half_length - p.door_end_distance - p.door_width);
+    const double outer = sign * (half_length - params.door_end_distance);
+    const double inner = sign * (half_length - params.door_end_distance - params.door_width);
     const double x0 = std::min(outer, inner), x1 = std::max(outer, inner);
-    s.doors.emplace_back(x0, x1);
-    s.side_openings.push_back({x0, x1, 0.0, p.door_height});
-    s.door_edges_x.push_back(x0);
-    s.door_edges_x.push_back(x1);
+    stations.doors.emplace_back(x0, x1);
+    stations.side_openings.push_back({x0, x1, 0.0, params.door_height});
+    stations.door_edges_x.push_back(x0);
+    stations.door_edges_x.push_back(x1);
   }
   // Ring frames: at the piers between and beside the windows, plus the extra ones.
-  if (p.frames_at_window_piers && p.window_count > 0) {
-    for (int k = 0; k <= p.window_count; ++k) s.frames_x.push_back((k - 0.5 * p.window_count) * p.window_pitch);
+  if (params.frames_at_window_piers && params.window_count > 0) {
+    for (int k = 0; k <= params.window_count; ++k) stations.frames_x.push_back((k - 0.5 * params.window_count) * params.window_pitch);
   }
-  for (double x : mirrored(p.extra_frames_x)) s.frames_x.push_back(x);
-  if (p.cross_bearers_at_window_centres) s.bearers_x = window_centres;
-  for (double x : mirrored(p.extra_cross_bearers_x)) s.bearers_x.push_back(x);
-  s.bolsters_x = {-p.pivot_x, p.pivot_x};
-  s.heads_x = {-half_length, half_length};
-  s.frames_x = sorted_unique(s.frames_x);
-  s.bearers_x = sorted_unique(s.bearers_x);
+  for (double x : mirrored(params.extra_frames_x)) stations.frames_x.push_back(x);
+  if (params.cross_bearers_at_window_centres) stations.bearers_x = window_centres;
+  for (double x : mirrored(params.extra_cross_bearers_x)) stations.bearers_x.push_back(x);
+  stations.bolsters_x = {-params.pivot_x, params.pivot_x};
+  stations.heads_x = {-half_length, half_length};
+  stations.frames_x = sorted_unique(stations.frames_x);
+  stations.bearers_x = sorted_unique(stations.bearers_x);
   // Equipment mounts hang from a cross member; where there is none, an equipment bearer is added.
-  for (const auto& item : p.equipment) {
+  for (const auto& item : params.equipment) {
     for (double x : item.mount_x) {
-      if (!contains(s.frames_x, x) && !contains(s.bearers_x, x) && !contains(s.bolsters_x, x) && !contains(s.heads_x, x)) {
-        s.equipment_bearers_x.push_back(x);
+      if (!contains(stations.frames_x, x) && !contains(stations.bearers_x, x) && !contains(stations.bolsters_x, x) && !contains(stations.heads_x, x)) {
+        stations.equipment_bearers_x.push_back(x);
       }
     }
   }
-  s.equipment_bearers_x = sorted_unique(s.equipment_bearers_x);
+  stations.equipment_bearers_x = sorted_unique(stations.equipment_bearers_x);
 
-  std::vector<double> x = {-half_length, half_length, -p.pivot_x, p.pivot_x};
-  for (const auto* list : {&s.frames_x, &s.bearers_x, &s.equipment_bearers_x, &s.window_edges_x, &s.door_edges_x}) {
+  std::vector<double> x = {-half_length, half_length, -params.pivot_x, params.pivot_x};
+  for (const auto* list : {&stations.frames_x, &stations.bearers_x, &stations.equipment_bearers_x, &stations.window_edges_x, &stations.door_edges_x}) {
     x.insert(x.end(), list->begin(), list->end());
   }
-  s.x = sorted_unique(x);
-  check_spacing(s.x, "x", problems);
+  stations.x = sorted_unique(x);
+  check_spacing(stations.x, "x", problems);
 
-  s.end_posts_y = mirrored(p.end_posts_y);
-  std::vector<double> y = {-half_width, 0.0, half_width, -0.5 * p.end_door_width, 0.5 * p.end_door_width,
-                           -p.secondary.lateral_half_spacing, p.secondary.lateral_half_spacing};
-  for (double v : mirrored(p.floor_lines_y)) y.push_back(v);
-  y.insert(y.end(), s.end_posts_y.begin(), s.end_posts_y.end());
-  s.y = sorted_unique(y);
-  check_spacing(s.y, "y", problems);
+  stations.end_posts_y = mirrored(params.end_posts_y);
+  std::vector<double> y = {-half_width, 0.0, half_width, -0.5 * params.end_door_width, 0.5 * params.end_door_width,
+                           -params.secondary.lateral_half_spacing, params.secondary.lateral_half_spacing};
+  for (double v : mirrored(params.floor_lines_y)) y.push_back(v);
+  y.insert(y.end(), stations.end_posts_y.begin(), stations.end_posts_y.end());
+  stations.y = sorted_unique(y);
+  check_spacing(stations.y, "y", problems);
 
-  std::vector<double> z = {0.0, p.cantrail_height, p.door_height, p.end_door_height};
-  if (!s.windows.empty()) {
-    z.push_back(p.window_sill);
-    z.push_back(p.window_top);
+  std::vector<double> z = {0.0, params.cantrail_height, params.door_height, params.end_door_height};
+  if (!stations.windows.empty()) {
+    z.push_back(params.window_sill);
+    z.push_back(params.window_top);
   }
-  s.z = sorted_unique(z);
-  check_spacing(s.z, "z", problems);
-  return s;
+  stations.z = sorted_unique(z);
+  check_spacing(stations.z, "z", problems);
+  return stations;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -372,9 +372,9 @@ public:
       gmsh::model::mesh::setTransfiniteCurve(tag, n + 1);
     }
     for (const auto& [group, surfaces] : m_surfaces) {
-      for (const auto& s : surfaces) {
-        if (s.transfinite) gmsh::model::mesh::setTransfiniteSurface(s.tag);
-        gmsh::model::mesh::setRecombine(2, s.tag);
+      for (const auto& surface : surfaces) {
+        if (surface.transfinite) gmsh::model::mesh::setTransfiniteSurface(surface.tag);
+        gmsh::model::mesh::setRecombine(2, surface.tag);
       }
     }
   }
@@ -412,49 +412,64 @@ private:
   std::vector<int> m_arc_centres;
 };
 
-/// Builds every shell patch of the body (see header): floor, side walls, roof, end walls.
-void build_patches(const CoachParameters& p, const Stations& s, CoachGeometry& g) {
-  const double half_length = 0.5 * p.length, half_width = 0.5 * p.width, zc = p.cantrail_height;
-  const std::size_t nx = s.x.size(), ny = s.y.size(), nz = s.z.size();
+/// Builds every shell patch of the body (see header): floor, side walls, roof, end walls. Every
+/// loop runs counter-clockwise seen from outside, so all element normals point out of the body.
+void build_patches(const CoachParameters& params, const Stations& stations, CoachGeometry& geometry) {
+  const double half_length = 0.5 * params.length, half_width = 0.5 * params.width, zc = params.cantrail_height;
+  const std::size_t nx = stations.x.size(), ny = stations.y.size(), nz = stations.z.size();
   for (std::size_t i = 0; i + 1 < nx; ++i) {
-    const double x0 = s.x[i], x1 = s.x[i + 1];
+    const double x0 = stations.x[i], x1 = stations.x[i + 1];
     for (std::size_t j = 0; j + 1 < ny; ++j) {
-      const double y0 = s.y[j], y1 = s.y[j + 1];
-      g.quad(Vec3(x0, y0, 0), Vec3(x1, y0, 0), Vec3(x1, y1, 0), Vec3(x0, y1, 0), "floor");
+      const double y0 = stations.y[j], y1 = stations.y[j + 1];
+      geometry.quad(Vec3(x0, y0, 0), Vec3(x0, y1, 0), Vec3(x1, y1, 0), Vec3(x1, y0, 0), "floor");  // normal −z
     }
     for (double side : {1.0, -1.0}) {
       const double y = side * half_width;
       const std::string group = side > 0 ? "side_wall_left" : "side_wall_right";
       for (std::size_t k = 0; k + 1 < nz; ++k) {
-        const double z0 = s.z[k], z1 = s.z[k + 1];
+        const double z0 = stations.z[k], z1 = stations.z[k + 1];
         const double xm = 0.5 * (x0 + x1), zm = 0.5 * (z0 + z1);
-        const bool open = std::any_of(s.side_openings.begin(), s.side_openings.end(),
+        const bool open = std::any_of(stations.side_openings.begin(), stations.side_openings.end(),
                                       [&](const Opening& o) { return o.contains(xm, zm); });
-        if (!open) g.quad(Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x1, y, z1), Vec3(x0, y, z1), group);
+        if (open) continue;
+        if (side > 0) {
+          geometry.quad(Vec3(x0, y, z0), Vec3(x0, y, z1), Vec3(x1, y, z1), Vec3(x1, y, z0), group);  // normal +y
+        } else {
+          geometry.quad(Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x1, y, z1), Vec3(x0, y, z1), group);  // normal −y
+        }
       }
     }
     // Roof: a cylindrical patch between the arcs at x0 and x1 (transfinite filling = exact cylinder).
-    g.surface({g.roof_arc(x0, false), g.line(Vec3(x0, half_width, zc), Vec3(x1, half_width, zc)), g.roof_arc(x1, true),
-               g.line(Vec3(x1, -half_width, zc), Vec3(x0, -half_width, zc))},
+    geometry.surface({geometry.line(Vec3(x0, -half_width, zc), Vec3(x1, -half_width, zc)), geometry.roof_arc(x1, false),
+               geometry.line(Vec3(x1, half_width, zc), Vec3(x0, half_width, zc)), geometry.roof_arc(x0, true)},
               true, true, "roof");
   }
   for (double end : {-1.0, 1.0}) {
     const double x = end * half_length;
     const std::string group = end > 0 ? "end_wall_front" : "end_wall_rear";
     for (std::size_t j = 0; j + 1 < ny; ++j) {
-      const double y0 = s.y[j], y1 = s.y[j + 1];
+      const double y0 = stations.y[j], y1 = stations.y[j + 1];
       for (std::size_t k = 0; k + 1 < nz; ++k) {
-        const double z0 = s.z[k], z1 = s.z[k + 1];
+        const double z0 = stations.z[k], z1 = stations.z[k + 1];
         const double ym = 0.5 * (y0 + y1), zm = 0.5 * (z0 + z1);
-        if (std::abs(ym) < 0.5 * p.end_door_width && zm < p.end_door_height) continue;  // gangway door
-        g.quad(Vec3(x, y0, z0), Vec3(x, y1, z0), Vec3(x, y1, z1), Vec3(x, y0, z1), group);
+        if (std::abs(ym) < 0.5 * params.end_door_width && zm < params.end_door_height) continue;  // gangway door
+        if (end > 0) {
+          geometry.quad(Vec3(x, y0, z0), Vec3(x, y1, z0), Vec3(x, y1, z1), Vec3(x, y0, z1), group);  // normal +x
+        } else {
+          geometry.quad(Vec3(x, y0, z0), Vec3(x, y0, z1), Vec3(x, y1, z1), Vec3(x, y1, z0), group);  // normal −x
+        }
       }
     }
     // Gable under the roof arc: not 4-sided, meshed unstructured and recombined.
     std::vector<int> loop;
-    for (std::size_t j = 0; j + 1 < ny; ++j) loop.push_back(g.line(Vec3(x, s.y[j], zc), Vec3(x, s.y[j + 1], zc)));
-    loop.push_back(g.roof_arc(x, true));
-    g.surface(loop, false, false, group);
+    if (end > 0) {
+      for (std::size_t j = 0; j + 1 < ny; ++j) loop.push_back(geometry.line(Vec3(x, stations.y[j], zc), Vec3(x, stations.y[j + 1], zc)));
+      loop.push_back(geometry.roof_arc(x, true));
+    } else {
+      loop.push_back(geometry.roof_arc(x, false));
+      for (std::size_t j = ny - 1; j > 0; --j) loop.push_back(geometry.line(Vec3(x, stations.y[j], zc), Vec3(x, stations.y[j - 1], zc)));
+    }
+    geometry.surface(loop, false, false, group);
   }
 }
 
@@ -481,55 +496,55 @@ const std::vector<BeamGroupInfo>& beam_group_info() {
 }
 
 /// The beam group of a curve, or "" for a plain mesh line.
-std::string classify_curve(const CurveRecord& c, const CoachParameters& p, const Stations& s) {
-  const double half_length = 0.5 * p.length, half_width = 0.5 * p.width;
-  const Vec3 mid = 0.5 * (c.a + c.b);
-  if (c.kind == CurveKind::RoofArc) {
+std::string classify_curve(const CurveRecord& curve, const CoachParameters& params, const Stations& stations) {
+  const double half_length = 0.5 * params.length, half_width = 0.5 * params.width;
+  const Vec3 mid = 0.5 * (curve.a + curve.b);
+  if (curve.kind == CurveKind::RoofArc) {
     if (near(std::abs(mid.x()), half_length)) return "end_carlines";
-    return contains(s.frames_x, mid.x()) ? "carlines" : "";
+    return contains(stations.frames_x, mid.x()) ? "carlines" : "";
   }
-  const bool along_x = !near(c.a.x(), c.b.x()), along_y = !near(c.a.y(), c.b.y()), along_z = !near(c.a.z(), c.b.z());
-  const bool on_floor = near(c.a.z(), 0.0) && near(c.b.z(), 0.0);
-  const bool on_side = near(std::abs(c.a.y()), half_width) && near(std::abs(c.b.y()), half_width) && near(c.a.y(), c.b.y());
-  const bool on_end = near(std::abs(c.a.x()), half_length) && near(c.a.x(), c.b.x());
+  const bool along_x = !near(curve.a.x(), curve.b.x()), along_y = !near(curve.a.y(), curve.b.y()), along_z = !near(curve.a.z(), curve.b.z());
+  const bool on_floor = near(curve.a.z(), 0.0) && near(curve.b.z(), 0.0);
+  const bool on_side = near(std::abs(curve.a.y()), half_width) && near(std::abs(curve.b.y()), half_width) && near(curve.a.y(), curve.b.y());
+  const bool on_end = near(std::abs(curve.a.x()), half_length) && near(curve.a.x(), curve.b.x());
   if (on_floor && along_x) {
     if (near(std::abs(mid.y()), half_width)) return "sole_bars";
     return near(mid.y(), 0.0) ? "centre_sill" : "";
   }
   if (on_floor && along_y) {
-    if (contains(s.heads_x, mid.x())) return "headstocks";
-    if (contains(s.bolsters_x, mid.x())) return "body_bolsters";
-    if (contains(s.frames_x, mid.x()) || contains(s.bearers_x, mid.x())) return "cross_bearers";
-    return contains(s.equipment_bearers_x, mid.x()) ? "equipment_bearers" : "";
+    if (contains(stations.heads_x, mid.x())) return "headstocks";
+    if (contains(stations.bolsters_x, mid.x())) return "body_bolsters";
+    if (contains(stations.frames_x, mid.x()) || contains(stations.bearers_x, mid.x())) return "cross_bearers";
+    return contains(stations.equipment_bearers_x, mid.x()) ? "equipment_bearers" : "";
   }
   if (on_side && along_z) {
     if (near(std::abs(mid.x()), half_length)) return "corner_posts";
-    if (contains(s.frames_x, mid.x())) return "pillars";
-    if (contains(s.door_edges_x, mid.x())) return "door_posts";
-    const bool window_edge = std::any_of(s.windows.begin(), s.windows.end(), [&](const Opening& w) {
-      return (near(mid.x(), w.x0) || near(mid.x(), w.x1)) && mid.z() > w.z0 && mid.z() < w.z1;
+    if (contains(stations.frames_x, mid.x())) return "pillars";
+    if (contains(stations.door_edges_x, mid.x())) return "door_posts";
+    const bool window_edge = std::any_of(stations.windows.begin(), stations.windows.end(), [&](const Opening& window) {
+      return (near(mid.x(), window.x0) || near(mid.x(), window.x1)) && mid.z() > window.z0 && mid.z() < window.z1;
     });
     return window_edge ? "window_frames" : "";
   }
   if (on_side && along_x) {
-    if (near(mid.z(), p.cantrail_height)) return "cantrails";
-    if (!s.windows.empty() && near(mid.z(), p.window_sill)) return "waist_rails";
-    if (!s.windows.empty() && near(mid.z(), p.window_top)) return "lintels";
-    if (near(mid.z(), p.door_height)) {
-      const bool over_door = std::any_of(s.doors.begin(), s.doors.end(),
-                                         [&](const auto& d) { return mid.x() > d.first && mid.x() < d.second; });
+    if (near(mid.z(), params.cantrail_height)) return "cantrails";
+    if (!stations.windows.empty() && near(mid.z(), params.window_sill)) return "waist_rails";
+    if (!stations.windows.empty() && near(mid.z(), params.window_top)) return "lintels";
+    if (near(mid.z(), params.door_height)) {
+      const bool over_door = std::any_of(stations.doors.begin(), stations.doors.end(),
+                                         [&](const auto& door) { return mid.x() > door.first && mid.x() < door.second; });
       if (over_door) return "door_headers";
     }
     return "";
   }
   if (on_end && along_z) {
     if (near(std::abs(mid.y()), half_width)) return "corner_posts";
-    if (near(std::abs(mid.y()), 0.5 * p.end_door_width) || contains(s.end_posts_y, mid.y())) return "end_posts";
+    if (near(std::abs(mid.y()), 0.5 * params.end_door_width) || contains(stations.end_posts_y, mid.y())) return "end_posts";
     return "";
   }
   if (on_end && along_y && !on_floor) {
-    if (near(mid.z(), p.cantrail_height)) return "end_rails";
-    if (near(mid.z(), p.end_door_height) && std::abs(mid.y()) < 0.5 * p.end_door_width) return "end_door_headers";
+    if (near(mid.z(), params.cantrail_height)) return "end_rails";
+    if (near(mid.z(), params.end_door_height) && std::abs(mid.y()) < 0.5 * params.end_door_width) return "end_door_headers";
   }
   return "";
 }
@@ -540,9 +555,9 @@ std::string classify_curve(const CurveRecord& c, const CoachParameters& p, const
 
 std::string num(double value) {
   if (std::abs(value) < 1e-300) return "0";
-  std::ostringstream s;
-  s << std::setprecision(10) << value;
-  return s.str();
+  std::ostringstream text;
+  text << std::setprecision(10) << value;
+  return text.str();
 }
 
 std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
@@ -552,10 +567,10 @@ struct EquivalentPlate {
   double thickness, E, rho;
 };
 
-EquivalentPlate equivalent_plate(const CoachShellRegion& r, const IsotropicMaterial& steel) {
-  const double tm = r.thickness, tb = r.bending_thickness > 0.0 ? r.bending_thickness : r.thickness;
+EquivalentPlate equivalent_plate(const CoachShellRegion& region, const IsotropicMaterial& steel) {
+  const double tm = region.thickness, tb = region.bending_thickness > 0.0 ? region.bending_thickness : region.thickness;
   const double t = std::sqrt(tb * tb * tb / tm);
-  return {t, steel.E * tm / t, (steel.rho * tm + r.nonstructural_mass) / t};
+  return {t, steel.E * tm / t, (steel.rho * tm + region.nonstructural_mass) / t};
 }
 
 const char* region_of_group(const std::string& group) {
@@ -570,24 +585,24 @@ struct MountGroups {
 };
 
 MountGroups mount_groups(const CoachEquipment& item) {
-  MountGroups g;
+  MountGroups groups;
   for (int i = 0; i < 4; ++i) {
-    g.legs[i] = item.name + "_leg_" + std::to_string(i + 1);
-    g.frames[i] = item.name + "_frame_" + std::to_string(i + 1);
-    g.pads[i] = item.name + "_pads_" + std::to_string(i + 1);
+    groups.legs[i] = item.name + "_leg_" + std::to_string(i + 1);
+    groups.frames[i] = item.name + "_frame_" + std::to_string(i + 1);
+    groups.pads[i] = item.name + "_pads_" + std::to_string(i + 1);
   }
-  return g;
+  return groups;
 }
 
-void write_model_file(const std::string& path, const CoachParameters& p, const CoachGeneratorOptions& options,
+void write_model_file(const std::string& path, const CoachParameters& params, const CoachGeneratorOptions& options,
                       const CoachMeshSummary& summary, const std::vector<std::string>& beam_groups, bool suspended) {
   std::ofstream out(path);
   CARBODY_REQUIRE(out, path << ": cannot write the model file (is the output directory writable?)");
-  const std::string params = options.parameters_reference.empty() ? p.source : options.parameters_reference;
-  out << "# Generated by `carbody mesh coach --size " << num(summary.element_size) << "` from " << params
+  const std::string parameter_file = options.parameters_reference.empty() ? params.source : options.parameters_reference;
+  out << "# Generated by `carbody mesh coach --size " << num(summary.element_size) << "` from " << parameter_file
       << ": edit the parameters and regenerate, not this file.\n"
-      << "# " << p.title << "; " << (suspended ? "on the secondary suspension (springs to ground at the body bolsters)"
-                                                : "free-free") << ", equipment E1..E" << p.equipment.size()
+      << "# " << params.title << "; " << (suspended ? "on the secondary suspension (springs to ground at the body bolsters)"
+                                                : "free-free") << ", equipment E1..E" << params.equipment.size()
       << " on their mounts. SI units.\n"
       << "# Axes: x longitudinal (0 at the body centre, +x towards the front end), y left, z up (0 at the floor).\n"
       << "# Mesh: " << summary.n_nodes << " nodes, " << summary.n_quads << " quads, " << summary.n_triangles
@@ -596,26 +611,26 @@ void write_model_file(const std::string& path, const CoachParameters& p, const C
       << ", shell nonstructural " << num(std::round(summary.shell_nonstructural_mass)) << ", beam steel "
       << num(std::round(summary.beam_mass)) << ", beam nonstructural " << num(std::round(summary.beam_nonstructural_mass))
       << ", equipment " << num(std::round(summary.equipment_mass)) << "; total " << num(std::round(summary.total_mass())) << ".\n";
-  out << "title: \"" << p.title << (suspended ? " (secondary suspension)" : " (free-free)") << "\"\n";
+  out << "title: \"" << params.title << (suspended ? " (secondary suspension)" : " (free-free)") << "\"\n";
   out << "units: SI\n";
   out << "mesh: " << std::filesystem::path(summary.mesh_path).filename().string() << "\n";
 
   out << "materials:\n";
-  out << "  steel: {E: " << num(p.steel.E) << ", nu: " << num(p.steel.nu) << ", rho: " << num(p.steel.rho) << "}\n";
+  out << "  steel: {E: " << num(params.steel.E) << ", nu: " << num(params.steel.nu) << ", rho: " << num(params.steel.rho) << "}\n";
   for (const char* region : kShellRegions) {
-    const CoachShellRegion& r = p.shells.at(region);
-    const EquivalentPlate plate = equivalent_plate(r, p.steel);
-    out << "  # " << region << ": steel t_m = " << num(r.thickness * 1e3) << " mm";
-    if (r.bending_thickness > 0.0) out << ", bending as t_b = " << num(r.bending_thickness * 1e3) << " mm steel";
-    out << ", nonstructural " << num(r.nonstructural_mass) << " kg/m²: t = sqrt(t_b³/t_m), E = E_steel t_m/t, "
+    const CoachShellRegion& shell = params.shells.at(region);
+    const EquivalentPlate plate = equivalent_plate(shell, params.steel);
+    out << "  # " << region << ": steel t_m = " << num(shell.thickness * 1e3) << " mm";
+    if (shell.bending_thickness > 0.0) out << ", bending as t_b = " << num(shell.bending_thickness * 1e3) << " mm steel";
+    out << ", nonstructural " << num(shell.nonstructural_mass) << " kg/m²: t = sqrt(t_b³/t_m), E = E_steel t_m/t, "
         << "rho = (rho_steel t_m + m_ns)/t\n";
-    out << "  " << region << "_equivalent: {E: " << num(plate.E) << ", nu: " << num(p.steel.nu) << ", rho: " << num(plate.rho) << "}\n";
+    out << "  " << region << "_equivalent: {E: " << num(plate.E) << ", nu: " << num(params.steel.nu) << ", rho: " << num(plate.rho) << "}\n";
   }
 
   out << "shells:\n";
   for (const auto& [group, area] : summary.shell_area) {
     const char* region = region_of_group(group);
-    const EquivalentPlate plate = equivalent_plate(p.shells.at(region), p.steel);
+    const EquivalentPlate plate = equivalent_plate(params.shells.at(region), params.steel);
     out << "  - {group: " << group << ", material: " << region << "_equivalent, thickness: " << num(plate.thickness)
         << "}   # " << num(std::round(area * 100) / 100) << " m²\n";
   }
@@ -623,60 +638,60 @@ void write_model_file(const std::string& path, const CoachParameters& p, const C
   out << "beams:   # Iy bends out of the plane of the panel the member stiffens (underframe: vertically)\n";
   for (const auto& info : beam_group_info()) {
     if (std::find(beam_groups.begin(), beam_groups.end(), info.name) == beam_groups.end()) continue;
-    const CoachBeamSection& b = p.beams.at(info.name);
-    out << "  - {group: " << info.name << ", material: steel, area: " << num(b.area) << ", Iy: " << num(b.Iy)
-        << ", Iz: " << num(b.Iz) << ", J: " << num(b.J) << ", orientation: " << vec(info.orientation);
-    if (b.nonstructural_mass > 0.0) out << ", nonstructural_mass: " << num(b.nonstructural_mass);
+    const CoachBeamSection& section = params.beams.at(info.name);
+    out << "  - {group: " << info.name << ", material: steel, area: " << num(section.area) << ", Iy: " << num(section.Iy)
+        << ", Iz: " << num(section.Iz) << ", J: " << num(section.J) << ", orientation: " << vec(info.orientation);
+    if (section.nonstructural_mass > 0.0) out << ", nonstructural_mass: " << num(section.nonstructural_mass);
     out << "}   # " << num(std::round(summary.beam_length.at(info.name) * 100) / 100) << " m\n";
   }
 
-  if (!p.equipment.empty()) {
+  if (!params.equipment.empty()) {
     out << "point_masses:   # equipment at the centre of gravity; inertia of a uniform box unless given\n";
-    for (const auto& item : p.equipment) {
+    for (const auto& item : params.equipment) {
       const Mat3 J = item.inertia_tensor();
       out << "  - {name: " << item.name << ", position: " << vec(item.center_of_gravity) << ", mass: " << num(item.mass)
           << ", inertia: [" << num(J(0, 0)) << ", " << num(J(1, 1)) << ", " << num(J(2, 2)) << ", " << num(J(0, 1))
           << ", " << num(J(1, 2)) << ", " << num(J(0, 2)) << "]}   # " << item.description << "\n";
     }
     out << "springs:   # 4 zero-length mounts per item: leg node (item side) to frame node (underframe side)\n";
-    for (const auto& item : p.equipment) {
+    for (const auto& item : params.equipment) {
       const Vec3 k = item.stiffness_per_mount();
       const double f_bounce = std::sqrt(4.0 * k.z() / item.mass) / (2.0 * kPi);
       out << "  # " << item.name << ": k per mount [kx, ky, kz] = " << vec(k) << " N/m; bounce on a rigid body "
           << "sqrt(4 kz/m)/2pi = " << num(std::round(f_bounce * 1000) / 1000) << " Hz\n";
-      const MountGroups g = mount_groups(item);
+      const MountGroups groups = mount_groups(item);
       for (int i = 0; i < 4; ++i) {
-        out << "  - {name: " << item.name << "_mount_" << i + 1 << ", from: {group: " << g.legs[i] << "}, to: {group: "
-            << g.frames[i] << "}, stiffness: [" << num(k.x()) << ", " << num(k.y()) << ", " << num(k.z()) << ", 0, 0, 0]}\n";
+        out << "  - {name: " << item.name << "_mount_" << i + 1 << ", from: {group: " << groups.legs[i] << "}, to: {group: "
+            << groups.frames[i] << "}, stiffness: [" << num(k.x()) << ", " << num(k.y()) << ", " << num(k.z()) << ", 0, 0, 0]}\n";
       }
     }
     if (suspended) {
-      const auto& sec = p.secondary;
-      out << "  # Secondary suspension: one spring nest per side and bogie at x = ±" << num(p.pivot_x)
-          << ", y = ±" << num(sec.lateral_half_spacing) << " (k_c of the paper's Eq. 2 per side; see coach_params.yaml)\n";
+      const auto& suspension = params.secondary;
+      out << "  # Secondary suspension: one spring nest per side and bogie at x = ±" << num(params.pivot_x)
+          << ", y = ±" << num(suspension.lateral_half_spacing) << " (k_c of the paper's Eq. 2 per side; see coach_params.yaml)\n";
       for (const char* group : {"secondary_rear", "secondary_front"}) {
-        out << "  - {name: " << group << ", from: {group: " << group << "}, to: ground, stiffness: [" << num(sec.k_longitudinal)
-            << ", " << num(sec.k_lateral) << ", " << num(sec.k_vertical) << ", 0, 0, 0]}\n";
+        out << "  - {name: " << group << ", from: {group: " << group << "}, to: ground, stiffness: [" << num(suspension.k_longitudinal)
+            << ", " << num(suspension.k_lateral) << ", " << num(suspension.k_vertical) << ", 0, 0, 0]}\n";
       }
     }
     out << "rigid_links:   # item rigid over its legs (RBE2); each frame node follows its pad footprint (RBE3)\n";
-    for (const auto& item : p.equipment) {
-      const MountGroups g = mount_groups(item);
+    for (const auto& item : params.equipment) {
+      const MountGroups groups = mount_groups(item);
       out << "  - {type: rbe2, name: " << item.name << "_legs, master: " << item.name << ", slaves: {group: " << item.name << "_legs}}\n";
       for (int i = 0; i < 4; ++i) {
-        out << "  - {type: rbe3, name: " << g.pads[i] << ", reference: {group: " << g.frames[i] << "}, group: " << g.pads[i]
-            << "}   # " << summary.pads_per_mount.at(g.pads[i]) << " pads\n";
+        out << "  - {type: rbe3, name: " << groups.pads[i] << ", reference: {group: " << groups.frames[i] << "}, group: " << groups.pads[i]
+            << "}   # " << summary.pads_per_mount.at(groups.pads[i]) << " pads\n";
       }
     }
   } else if (suspended) {
-    const auto& sec = p.secondary;
+    const auto& suspension = params.secondary;
     out << "springs:\n";
     for (const char* group : {"secondary_rear", "secondary_front"}) {
-      out << "  - {name: " << group << ", from: {group: " << group << "}, to: ground, stiffness: [" << num(sec.k_longitudinal)
-          << ", " << num(sec.k_lateral) << ", " << num(sec.k_vertical) << ", 0, 0, 0]}\n";
+      out << "  - {name: " << group << ", from: {group: " << group << "}, to: ground, stiffness: [" << num(suspension.k_longitudinal)
+          << ", " << num(suspension.k_lateral) << ", " << num(suspension.k_vertical) << ", 0, 0, 0]}\n";
     }
   }
-  out << "analysis:\n  fmax: " << num(p.fmax_hz) << "\n  max_modes: " << p.max_modes << "\n";
+  out << "analysis:\n  fmax: " << num(params.fmax_hz) << "\n  max_modes: " << params.max_modes << "\n";
   CARBODY_REQUIRE(out.good(), path << ": writing the model file failed (disk full?)");
 }
 
@@ -727,8 +742,8 @@ Vec3 CoachEquipment::stiffness_per_mount() const {
 Mat3 CoachEquipment::inertia_tensor() const {
   Mat3 J = Mat3::Zero();
   if (inertia) {
-    const Vec6& c = *inertia;
-    J << c(0), c(3), c(5), c(3), c(1), c(4), c(5), c(4), c(2);
+    const Vec6& components = *inertia;
+    J << components(0), components(3), components(5), components(3), components(1), components(4), components(5), components(4), components(2);
     return J;
   }
   const Vec3 l2 = box_size.cwiseProduct(box_size);
@@ -741,13 +756,13 @@ std::array<Vec3, 4> CoachEquipment::mount_points() const {
           Vec3(mount_x[1], mount_y[0], mount_z), Vec3(mount_x[1], mount_y[1], mount_z)};
 }
 
-RoofArc roof_arc(const CoachParameters& p) {
-  const double half = 0.5 * p.width, rise = p.roof_height - p.cantrail_height;
+RoofArc roof_arc(const CoachParameters& params) {
+  const double half = 0.5 * params.width, rise = params.roof_height - params.cantrail_height;
   RoofArc arc;
   arc.radius = (half * half + rise * rise) / (2.0 * rise);
-  arc.center_z = p.roof_height - arc.radius;
+  arc.center_z = params.roof_height - arc.radius;
   arc.half_angle = std::asin(half / arc.radius);
-  if (arc.center_z > p.cantrail_height) arc.half_angle = kPi - arc.half_angle;  // more than a half circle
+  if (arc.center_z > params.cantrail_height) arc.half_angle = kPi - arc.half_angle;  // more than a half circle
   return arc;
 }
 
@@ -763,140 +778,140 @@ CoachParameters read_coach_parameters(const std::string& path) {
   } catch (const YAML::Exception& error) {
     CARBODY_REQUIRE(false, path << ": cannot read the coach parameter file: " << error.what());
   }
-  const ParameterReader r(path);
-  CoachParameters p;
-  p.source = path;
+  const ParameterReader reader(path);
+  CoachParameters params;
+  params.source = path;
   try {
-    r.check_keys(root, "the coach parameter file",
+    reader.check_keys(root, "the coach parameter file",
                  {"title", "mesh", "body", "side_walls", "end_walls", "frames", "underframe", "material", "shells",
                   "beams", "equipment", "secondary_suspension", "analysis"});
-    if (root["title"]) p.title = r.text(root["title"], "title");
+    if (root["title"]) params.title = reader.text(root["title"], "title");
     if (const YAML::Node m = root["mesh"]) {
-      r.check_keys(m, "mesh", {"size", "pad_half_width", "msh_version"});
-      p.element_size = r.number(m, "size", "mesh", p.element_size);
-      p.pad_half_width = r.number(m, "pad_half_width", "mesh", p.pad_half_width);
-      p.msh_version = r.number(m, "msh_version", "mesh", p.msh_version);
+      reader.check_keys(m, "mesh", {"size", "pad_half_width", "msh_version"});
+      params.element_size = reader.number(m, "size", "mesh", params.element_size);
+      params.pad_half_width = reader.number(m, "pad_half_width", "mesh", params.pad_half_width);
+      params.msh_version = reader.number(m, "msh_version", "mesh", params.msh_version);
     }
-    const YAML::Node body = r.required(root, "body", "the coach parameter file");
-    r.check_keys(body, "body", {"length", "width", "cantrail_height", "roof_height", "pivot_x"});
-    p.length = r.required_number(body, "length", "body");
-    p.width = r.required_number(body, "width", "body");
-    p.cantrail_height = r.required_number(body, "cantrail_height", "body");
-    p.roof_height = r.required_number(body, "roof_height", "body");
-    p.pivot_x = r.required_number(body, "pivot_x", "body");
+    const YAML::Node body = reader.required(root, "body", "the coach parameter file");
+    reader.check_keys(body, "body", {"length", "width", "cantrail_height", "roof_height", "pivot_x"});
+    params.length = reader.required_number(body, "length", "body");
+    params.width = reader.required_number(body, "width", "body");
+    params.cantrail_height = reader.required_number(body, "cantrail_height", "body");
+    params.roof_height = reader.required_number(body, "roof_height", "body");
+    params.pivot_x = reader.required_number(body, "pivot_x", "body");
 
     if (const YAML::Node side = root["side_walls"]) {
-      r.check_keys(side, "side_walls", {"windows", "extra_windows", "doors"});
+      reader.check_keys(side, "side_walls", {"windows", "extra_windows", "doors"});
       if (const YAML::Node w = side["windows"]) {
-        r.check_keys(w, "side_walls.windows", {"count", "pitch", "width", "sill", "top"});
-        p.window_count = static_cast<int>(r.required_number(w, "count", "side_walls.windows"));
-        p.window_pitch = r.number(w, "pitch", "side_walls.windows", p.window_pitch);
-        p.window_width = r.number(w, "width", "side_walls.windows", p.window_width);
-        p.window_sill = r.number(w, "sill", "side_walls.windows", p.window_sill);
-        p.window_top = r.number(w, "top", "side_walls.windows", p.window_top);
+        reader.check_keys(w, "side_walls.windows", {"count", "pitch", "width", "sill", "top"});
+        params.window_count = static_cast<int>(reader.required_number(w, "count", "side_walls.windows"));
+        params.window_pitch = reader.number(w, "pitch", "side_walls.windows", params.window_pitch);
+        params.window_width = reader.number(w, "width", "side_walls.windows", params.window_width);
+        params.window_sill = reader.number(w, "sill", "side_walls.windows", params.window_sill);
+        params.window_top = reader.number(w, "top", "side_walls.windows", params.window_top);
       }
       if (const YAML::Node w = side["extra_windows"]) {
-        r.check_keys(w, "side_walls.extra_windows", {"x", "width"});
-        p.extra_windows_x = r.numbers(w, "x", "side_walls.extra_windows");
-        p.extra_window_width = r.number(w, "width", "side_walls.extra_windows", p.extra_window_width);
+        reader.check_keys(w, "side_walls.extra_windows", {"x", "width"});
+        params.extra_windows_x = reader.numbers(w, "x", "side_walls.extra_windows");
+        params.extra_window_width = reader.number(w, "width", "side_walls.extra_windows", params.extra_window_width);
       }
       if (const YAML::Node d = side["doors"]) {
-        r.check_keys(d, "side_walls.doors", {"end_distance", "width", "height"});
-        p.door_end_distance = r.required_number(d, "end_distance", "side_walls.doors");
-        p.door_width = r.required_number(d, "width", "side_walls.doors");
-        p.door_height = r.required_number(d, "height", "side_walls.doors");
+        reader.check_keys(d, "side_walls.doors", {"end_distance", "width", "height"});
+        params.door_end_distance = reader.required_number(d, "end_distance", "side_walls.doors");
+        params.door_width = reader.required_number(d, "width", "side_walls.doors");
+        params.door_height = reader.required_number(d, "height", "side_walls.doors");
       }
     }
     if (const YAML::Node end = root["end_walls"]) {
-      r.check_keys(end, "end_walls", {"door", "posts_y"});
+      reader.check_keys(end, "end_walls", {"door", "posts_y"});
       if (const YAML::Node d = end["door"]) {
-        r.check_keys(d, "end_walls.door", {"width", "height"});
-        p.end_door_width = r.required_number(d, "width", "end_walls.door");
-        p.end_door_height = r.required_number(d, "height", "end_walls.door");
+        reader.check_keys(d, "end_walls.door", {"width", "height"});
+        params.end_door_width = reader.required_number(d, "width", "end_walls.door");
+        params.end_door_height = reader.required_number(d, "height", "end_walls.door");
       }
-      p.end_posts_y = r.numbers(end, "posts_y", "end_walls");
+      params.end_posts_y = reader.numbers(end, "posts_y", "end_walls");
     }
     if (const YAML::Node f = root["frames"]) {
-      r.check_keys(f, "frames", {"at_window_piers", "extra_x"});
-      p.frames_at_window_piers = r.flag(f, "at_window_piers", "frames", p.frames_at_window_piers);
-      p.extra_frames_x = r.numbers(f, "extra_x", "frames");
+      reader.check_keys(f, "frames", {"at_window_piers", "extra_x"});
+      params.frames_at_window_piers = reader.flag(f, "at_window_piers", "frames", params.frames_at_window_piers);
+      params.extra_frames_x = reader.numbers(f, "extra_x", "frames");
     }
     if (const YAML::Node u = root["underframe"]) {
-      r.check_keys(u, "underframe", {"cross_bearers_at_window_centres", "extra_cross_bearers_x", "floor_lines_y"});
-      p.cross_bearers_at_window_centres = r.flag(u, "cross_bearers_at_window_centres", "underframe", p.cross_bearers_at_window_centres);
-      p.extra_cross_bearers_x = r.numbers(u, "extra_cross_bearers_x", "underframe");
-      p.floor_lines_y = r.numbers(u, "floor_lines_y", "underframe");
+      reader.check_keys(u, "underframe", {"cross_bearers_at_window_centres", "extra_cross_bearers_x", "floor_lines_y"});
+      params.cross_bearers_at_window_centres = reader.flag(u, "cross_bearers_at_window_centres", "underframe", params.cross_bearers_at_window_centres);
+      params.extra_cross_bearers_x = reader.numbers(u, "extra_cross_bearers_x", "underframe");
+      params.floor_lines_y = reader.numbers(u, "floor_lines_y", "underframe");
     }
-    const YAML::Node material = r.required(root, "material", "the coach parameter file");
-    r.check_keys(material, "material", {"E", "nu", "rho"});
-    p.steel.E = r.required_number(material, "E", "material");
-    p.steel.nu = r.required_number(material, "nu", "material");
-    p.steel.rho = r.required_number(material, "rho", "material");
-    read_shell_regions(r, r.required(root, "shells", "the coach parameter file"), p);
-    if (const YAML::Node beams = root["beams"]) read_beam_sections(r, beams, p);
-    if (const YAML::Node equipment = root["equipment"]) read_equipment(r, equipment, p);
+    const YAML::Node material = reader.required(root, "material", "the coach parameter file");
+    reader.check_keys(material, "material", {"E", "nu", "rho"});
+    params.steel.E = reader.required_number(material, "E", "material");
+    params.steel.nu = reader.required_number(material, "nu", "material");
+    params.steel.rho = reader.required_number(material, "rho", "material");
+    read_shell_regions(reader, reader.required(root, "shells", "the coach parameter file"), params);
+    if (const YAML::Node beams = root["beams"]) read_beam_sections(reader, beams, params);
+    if (const YAML::Node equipment = root["equipment"]) read_equipment(reader, equipment, params);
     if (const YAML::Node sec = root["secondary_suspension"]) {
-      r.check_keys(sec, "secondary_suspension", {"lateral_half_spacing", "k_vertical", "k_lateral", "k_longitudinal"});
-      p.secondary.lateral_half_spacing = r.required_number(sec, "lateral_half_spacing", "secondary_suspension");
-      p.secondary.k_vertical = r.required_number(sec, "k_vertical", "secondary_suspension");
-      p.secondary.k_lateral = r.required_number(sec, "k_lateral", "secondary_suspension");
-      p.secondary.k_longitudinal = r.required_number(sec, "k_longitudinal", "secondary_suspension");
+      reader.check_keys(sec, "secondary_suspension", {"lateral_half_spacing", "k_vertical", "k_lateral", "k_longitudinal"});
+      params.secondary.lateral_half_spacing = reader.required_number(sec, "lateral_half_spacing", "secondary_suspension");
+      params.secondary.k_vertical = reader.required_number(sec, "k_vertical", "secondary_suspension");
+      params.secondary.k_lateral = reader.required_number(sec, "k_lateral", "secondary_suspension");
+      params.secondary.k_longitudinal = reader.required_number(sec, "k_longitudinal", "secondary_suspension");
     }
     if (const YAML::Node a = root["analysis"]) {
-      r.check_keys(a, "analysis", {"fmax", "max_modes"});
-      p.fmax_hz = r.number(a, "fmax", "analysis", p.fmax_hz);
-      p.max_modes = static_cast<int>(r.number(a, "max_modes", "analysis", p.max_modes));
+      reader.check_keys(a, "analysis", {"fmax", "max_modes"});
+      params.fmax_hz = reader.number(a, "fmax", "analysis", params.fmax_hz);
+      params.max_modes = static_cast<int>(reader.number(a, "max_modes", "analysis", params.max_modes));
     }
   } catch (const YAML::Exception& error) {
     CARBODY_REQUIRE(false, path << ":" << error.mark.line + 1 << ": " << error.msg);
   }
-  validate_coach_parameters(p);
-  return p;
+  validate_coach_parameters(params);
+  return params;
 }
 
-void validate_coach_parameters(const CoachParameters& p) {
+void validate_coach_parameters(const CoachParameters& params) {
   std::vector<std::string> problems;
   auto require = [&](bool ok, const std::string& message) {
     if (!ok) problems.push_back(message);
   };
   auto range = [&](double value, double low, double high, const std::string& what) {
-    std::ostringstream s;
-    s << what << " = " << value << " must lie in (" << low << ", " << high << ")";
-    require(value > low && value < high, s.str());
+    std::ostringstream text;
+    text << what << " = " << value << " must lie in (" << low << ", " << high << ")";
+    require(value > low && value < high, text.str());
   };
-  const double half_length = 0.5 * p.length, half_width = 0.5 * p.width;
-  range(p.element_size, 0.0, 2.0, "mesh.size [m]");
-  range(p.pad_half_width, 0.0, 1.0, "mesh.pad_half_width [m]");
-  require(p.msh_version == 4.1 || p.msh_version == 2.2, "mesh.msh_version must be 4.1 or 2.2");
-  range(p.length, 1.0, 100.0, "body.length [m]");
-  range(p.width, 0.5, 10.0, "body.width [m]");
-  range(p.cantrail_height, 0.1, 10.0, "body.cantrail_height [m]");
-  range(p.roof_height - p.cantrail_height, 0.0, half_width, "roof rise body.roof_height - body.cantrail_height [m]");
-  range(p.pivot_x, 0.0, half_length, "body.pivot_x [m]");
-  require(p.window_count >= 0, "side_walls.windows.count must be >= 0");
-  if (p.window_count > 0 || !p.extra_windows_x.empty()) {
-    range(p.window_sill, 0.0, p.cantrail_height, "side_walls.windows.sill [m]");
-    range(p.window_top, p.window_sill, p.cantrail_height, "side_walls.windows.top [m]");
+  const double half_length = 0.5 * params.length, half_width = 0.5 * params.width;
+  range(params.element_size, 0.0, 2.0, "mesh.size [m]");
+  range(params.pad_half_width, 0.0, 1.0, "mesh.pad_half_width [m]");
+  require(params.msh_version == 4.1 || params.msh_version == 2.2, "mesh.msh_version must be 4.1 or 2.2");
+  range(params.length, 1.0, 100.0, "body.length [m]");
+  range(params.width, 0.5, 10.0, "body.width [m]");
+  range(params.cantrail_height, 0.1, 10.0, "body.cantrail_height [m]");
+  range(params.roof_height - params.cantrail_height, 0.0, half_width, "roof rise body.roof_height - body.cantrail_height [m]");
+  range(params.pivot_x, 0.0, half_length, "body.pivot_x [m]");
+  require(params.window_count >= 0, "side_walls.windows.count must be >= 0");
+  if (params.window_count > 0 || !params.extra_windows_x.empty()) {
+    range(params.window_sill, 0.0, params.cantrail_height, "side_walls.windows.sill [m]");
+    range(params.window_top, params.window_sill, params.cantrail_height, "side_walls.windows.top [m]");
   }
-  if (p.window_count > 0) {
-    range(p.window_width, 0.0, p.length, "side_walls.windows.width [m]");
-    if (p.window_count > 1) range(p.window_pitch, p.window_width, p.length, "side_walls.windows.pitch [m]");
+  if (params.window_count > 0) {
+    range(params.window_width, 0.0, params.length, "side_walls.windows.width [m]");
+    if (params.window_count > 1) range(params.window_pitch, params.window_width, params.length, "side_walls.windows.pitch [m]");
   }
-  if (!p.extra_windows_x.empty()) range(p.extra_window_width, 0.0, p.length, "side_walls.extra_windows.width [m]");
-  range(p.door_end_distance, 0.0, half_length, "side_walls.doors.end_distance [m]");
-  range(p.door_width, 0.0, half_length - p.door_end_distance, "side_walls.doors.width [m]");
-  range(p.door_height, 0.0, p.cantrail_height, "side_walls.doors.height [m]");
-  range(p.end_door_width, 0.0, p.width, "end_walls.door.width [m]");
-  range(p.end_door_height, 0.0, p.cantrail_height, "end_walls.door.height [m]");
-  for (double y : p.end_posts_y) range(std::abs(y), 0.0, half_width, "end_walls.posts_y [m]");
-  for (double y : p.floor_lines_y) range(std::abs(y), -1e-12, half_width, "underframe.floor_lines_y [m]");
-  for (double x : p.extra_frames_x) range(std::abs(x), -1e-12, half_length, "frames.extra_x [m]");
-  for (double x : p.extra_cross_bearers_x) range(std::abs(x), -1e-12, half_length, "underframe.extra_cross_bearers_x [m]");
-  require(p.steel.E > 0.0 && p.steel.nu > -1.0 && p.steel.nu < 0.5 && p.steel.rho >= 0.0,
+  if (!params.extra_windows_x.empty()) range(params.extra_window_width, 0.0, params.length, "side_walls.extra_windows.width [m]");
+  range(params.door_end_distance, 0.0, half_length, "side_walls.doors.end_distance [m]");
+  range(params.door_width, 0.0, half_length - params.door_end_distance, "side_walls.doors.width [m]");
+  range(params.door_height, 0.0, params.cantrail_height, "side_walls.doors.height [m]");
+  range(params.end_door_width, 0.0, params.width, "end_walls.door.width [m]");
+  range(params.end_door_height, 0.0, params.cantrail_height, "end_walls.door.height [m]");
+  for (double y : params.end_posts_y) range(std::abs(y), 0.0, half_width, "end_walls.posts_y [m]");
+  for (double y : params.floor_lines_y) range(std::abs(y), -1e-12, half_width, "underframe.floor_lines_y [m]");
+  for (double x : params.extra_frames_x) range(std::abs(x), -1e-12, half_length, "frames.extra_x [m]");
+  for (double x : params.extra_cross_bearers_x) range(std::abs(x), -1e-12, half_length, "underframe.extra_cross_bearers_x [m]");
+  require(params.steel.E > 0.0 && params.steel.nu > -1.0 && params.steel.nu < 0.5 && params.steel.rho >= 0.0,
           "material: E > 0, -1 < nu < 0.5 and rho >= 0 required");
   for (const char* region : kShellRegions) {
-    const auto it = p.shells.find(region);
-    if (it == p.shells.end()) {
+    const auto it = params.shells.find(region);
+    if (it == params.shells.end()) {
       problems.push_back(std::string("shells.") + region + " is missing");
       continue;
     }
@@ -905,12 +920,12 @@ void validate_coach_parameters(const CoachParameters& p) {
             std::string("shells.") + region + ".bending_thickness must lie in [0, 0.5) m");
     require(it->second.nonstructural_mass >= 0.0, std::string("shells.") + region + ".nonstructural_mass must be >= 0");
   }
-  for (const auto& [name, b] : p.beams) {
-    require(b.area > 0.0 && b.Iy > 0.0 && b.Iz > 0.0 && b.J > 0.0 && b.nonstructural_mass >= 0.0,
+  for (const auto& [name, section] : params.beams) {
+    require(section.area > 0.0 && section.Iy > 0.0 && section.Iz > 0.0 && section.J > 0.0 && section.nonstructural_mass >= 0.0,
             "beams." + name + ": area, Iy, Iz, J must be > 0 and nonstructural_mass >= 0");
   }
   std::set<std::string> names;
-  for (const auto& item : p.equipment) {
+  for (const auto& item : params.equipment) {
     const std::string what = "equipment " + item.name;
     require(!item.name.empty() && item.name.find_first_of(" {}[],:#") == std::string::npos,
             what + ": the name must be non-empty without spaces or YAML punctuation");
@@ -928,29 +943,29 @@ void validate_coach_parameters(const CoachParameters& p) {
     if (item.mount_stiffness) require((item.mount_stiffness->array() >= 0.0).all(), what + ": mount_stiffness must be >= 0");
     require(item.lateral_ratio >= 0.0 && item.longitudinal_ratio >= 0.0, what + ": stiffness ratios must be >= 0");
   }
-  range(p.secondary.lateral_half_spacing, 0.0, half_width, "secondary_suspension.lateral_half_spacing [m]");
-  require(p.secondary.k_vertical >= 0.0 && p.secondary.k_lateral >= 0.0 && p.secondary.k_longitudinal >= 0.0,
+  range(params.secondary.lateral_half_spacing, 0.0, half_width, "secondary_suspension.lateral_half_spacing [m]");
+  require(params.secondary.k_vertical >= 0.0 && params.secondary.k_lateral >= 0.0 && params.secondary.k_longitudinal >= 0.0,
           "secondary_suspension: stiffnesses must be >= 0");
-  require(p.fmax_hz > 0.0 && p.max_modes > 0, "analysis: fmax > 0 and max_modes > 0 required");
+  require(params.fmax_hz > 0.0 && params.max_modes > 0, "analysis: fmax > 0 and max_modes > 0 required");
   if (problems.empty()) {
     // Openings must not overlap (they share the z range [window sill, window top] with the doors).
-    const Stations s = build_stations(p, problems);
-    for (std::size_t i = 0; i < s.side_openings.size(); ++i) {
-      const Opening& a = s.side_openings[i];
-      require(a.x0 > -half_length && a.x1 < half_length, "a side-wall opening reaches beyond the body ends");
-      for (std::size_t j = i + 1; j < s.side_openings.size(); ++j) {
-        const Opening& b = s.side_openings[j];
-        const bool overlap = a.x0 < b.x1 - kStationTolerance && b.x0 < a.x1 - kStationTolerance &&
-                             a.z0 < b.z1 - kStationTolerance && b.z0 < a.z1 - kStationTolerance;
+    const Stations stations = build_stations(params, problems);
+    for (std::size_t i = 0; i < stations.side_openings.size(); ++i) {
+      const Opening& first = stations.side_openings[i];
+      require(first.x0 > -half_length && first.x1 < half_length, "a side-wall opening reaches beyond the body ends");
+      for (std::size_t j = i + 1; j < stations.side_openings.size(); ++j) {
+        const Opening& second = stations.side_openings[j];
+        const bool overlap = first.x0 < second.x1 - kStationTolerance && second.x0 < first.x1 - kStationTolerance &&
+                             first.z0 < second.z1 - kStationTolerance && second.z0 < first.z1 - kStationTolerance;
         std::ostringstream m;
-        m << "side-wall openings [" << a.x0 << ", " << a.x1 << "] and [" << b.x0 << ", " << b.x1 << "] m overlap";
+        m << "side-wall openings [" << first.x0 << ", " << first.x1 << "] and [" << second.x0 << ", " << second.x1 << "] m overlap";
         require(!overlap, m.str());
       }
     }
   }
   if (!problems.empty()) {
     std::ostringstream message;
-    message << (p.source.empty() ? std::string("coach parameters") : p.source) << ": " << problems.size()
+    message << (params.source.empty() ? std::string("coach parameters") : params.source) << ": " << problems.size()
             << " problem(s):";
     for (const auto& problem : problems) message << "\n  - " << problem;
     throw InputError(message.str());
@@ -959,13 +974,13 @@ void validate_coach_parameters(const CoachParameters& p) {
 
 CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGeneratorOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  CoachParameters p = parameters;
-  if (options.element_size) p.element_size = *options.element_size;
-  validate_coach_parameters(p);
+  CoachParameters params = parameters;
+  if (options.element_size) params.element_size = *options.element_size;
+  validate_coach_parameters(params);
   std::vector<std::string> problems;
-  const Stations stations = build_stations(p, problems);
-  const double h = p.element_size;
-  const RoofArc arc = roof_arc(p);
+  const Stations stations = build_stations(params, problems);
+  const double h = params.element_size;
+  const RoofArc arc = roof_arc(params);
 
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
@@ -982,8 +997,8 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
     std::string phase = "building the geometry";
     try {
       gmsh::model::add("icf_coach");
-      CoachGeometry geometry(h, arc, 0.5 * p.width, p.cantrail_height);
-      build_patches(p, stations, geometry);
+      CoachGeometry geometry(h, arc, 0.5 * params.width, params.cantrail_height);
+      build_patches(params, stations, geometry);
       gmsh::model::geo::synchronize();
       phase = "setting the mesh constraints";
       geometry.set_mesh_constraints();
@@ -992,15 +1007,15 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
       std::map<std::string, int> shell_tags;
       for (const auto& [group, surfaces] : geometry.surfaces()) {
         std::vector<int> tags;
-        for (const auto& s : surfaces) tags.push_back(s.tag);
+        for (const auto& surface : surfaces) tags.push_back(surface.tag);
         const int tag = gmsh::model::addPhysicalGroup(2, tags);
         gmsh::model::setPhysicalName(2, tag, group);
         shell_tags[group] = tag;
       }
       std::map<std::string, std::vector<int>> beam_curves;
       for (const auto& [tag, curve] : geometry.curves()) {
-        const std::string group = classify_curve(curve, p, stations);
-        if (!group.empty() && p.beams.count(group)) beam_curves[group].push_back(tag);
+        const std::string group = classify_curve(curve, params, stations);
+        if (!group.empty() && params.beams.count(group)) beam_curves[group].push_back(tag);
       }
       for (const auto& info : beam_group_info()) {
         const auto it = beam_curves.find(info.name);
@@ -1019,10 +1034,10 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
         const int tag = gmsh::model::addPhysicalGroup(0, tags);
         gmsh::model::setPhysicalName(0, tag, name);
       };
-      const double b = p.secondary.lateral_half_spacing;
-      point_group("pivots", {Vec3(-p.pivot_x, 0, 0), Vec3(p.pivot_x, 0, 0)});
-      point_group("secondary_rear", {Vec3(-p.pivot_x, -b, 0), Vec3(-p.pivot_x, b, 0)});
-      point_group("secondary_front", {Vec3(p.pivot_x, -b, 0), Vec3(p.pivot_x, b, 0)});
+      const double b = params.secondary.lateral_half_spacing;
+      point_group("pivots", {Vec3(-params.pivot_x, 0, 0), Vec3(params.pivot_x, 0, 0)});
+      point_group("secondary_rear", {Vec3(-params.pivot_x, -b, 0), Vec3(-params.pivot_x, b, 0)});
+      point_group("secondary_front", {Vec3(params.pivot_x, -b, 0), Vec3(params.pivot_x, b, 0)});
 
       phase = "meshing";
       gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay for the gables (8 crashes on 4.8)
@@ -1063,7 +1078,7 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
       };
       for (const auto& [group, surfaces] : geometry.surfaces()) {
         std::vector<int> entities;
-        for (const auto& s : surfaces) entities.push_back(s.tag);
+        for (const auto& surface : surfaces) entities.push_back(surface.tag);
         double area = 0.0;
         elements_of(2, entities, [&](int type, const std::vector<std::size_t>& nodes) {
           const int n = type == 3 ? 4 : 3;
@@ -1096,7 +1111,6 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
       std::vector<std::size_t> floor_nodes;
       std::vector<double> floor_xyz;
       gmsh::model::mesh::getNodesForPhysicalGroup(2, shell_tags.at("floor"), floor_nodes, floor_xyz);
-      std::map<std::size_t, int> pad_entity;  // node → its point entity
       auto new_point = [&](const Vec3& x) {
         const int entity = gmsh::model::addDiscreteEntity(0);
         const std::size_t node = ++max_node;
@@ -1108,46 +1122,44 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
         const int tag = gmsh::model::addPhysicalGroup(0, entities);
         gmsh::model::setPhysicalName(0, tag, name);
       };
-      const double pad = std::max(p.pad_half_width, 1.01 * h);
-      for (const auto& item : p.equipment) {
-        const MountGroups g = mount_groups(item);
+      const double pad = std::max(params.pad_half_width, 1.01 * h);
+      for (const auto& item : params.equipment) {
+        const MountGroups groups = mount_groups(item);
         const auto mounts = item.mount_points();
         std::vector<int> legs, item_pads;
         for (int i = 0; i < 4; ++i) {
           const int leg = new_point(mounts[i]);
           legs.push_back(leg);
-          named_group(g.legs[i], {leg});
-          named_group(g.frames[i], {new_point(mounts[i])});
-          std::vector<int> pads;
+          named_group(groups.legs[i], {leg});
+          named_group(groups.frames[i], {new_point(mounts[i])});
+          // One point entity per footprint, all its pad elements added at once (one entity per node
+          // costs a Gmsh cache rebuild each: minutes at 600k nodes).
+          std::vector<std::size_t> pads, pad_elements;
           double x_min = 1e9, x_max = -1e9, y_min = 1e9, y_max = -1e9;
           for (std::size_t n = 0; n < floor_nodes.size(); ++n) {
             const double x = floor_xyz[3 * n], y = floor_xyz[3 * n + 1];
             if (std::abs(x - mounts[i].x()) > pad || std::abs(y - mounts[i].y()) > pad) continue;
-            auto [it, inserted] = pad_entity.emplace(floor_nodes[n], 0);
-            if (inserted) {
-              it->second = gmsh::model::addDiscreteEntity(0);
-              gmsh::model::mesh::addElements(0, it->second, {15}, {{++max_element}}, {{floor_nodes[n]}});
-            }
-            pads.push_back(it->second);
+            pads.push_back(floor_nodes[n]);
+            pad_elements.push_back(++max_element);
             x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
           }
           CARBODY_REQUIRE(pads.size() >= 3 && x_max - x_min > 1e-6 && y_max - y_min > 1e-6,
                           item.name << " mount " << i + 1 << " at " << vec(mounts[i]) << ": the pad footprint ±" << pad
                                     << " m holds " << pads.size() << " floor node(s), not spread in x and y");
-          summary.pads_per_mount[g.pads[i]] = static_cast<int>(pads.size());
-          named_group(g.pads[i], pads);
-          item_pads.insert(item_pads.end(), pads.begin(), pads.end());
+          const int footprint = gmsh::model::addDiscreteEntity(0);
+          gmsh::model::mesh::addElements(0, footprint, {15}, {pad_elements}, {pads});
+          summary.pads_per_mount[groups.pads[i]] = static_cast<int>(pads.size());
+          named_group(groups.pads[i], {footprint});
+          item_pads.push_back(footprint);
         }
         named_group(item.name + "_legs", legs);
-        std::sort(item_pads.begin(), item_pads.end());
-        item_pads.erase(std::unique(item_pads.begin(), item_pads.end()), item_pads.end());
-        named_group(item.name + "_pads", item_pads);
+        named_group(item.name + "_pads", item_pads);  // overlapping footprints: the reader merges nodes
         summary.equipment_mass += item.mass;
       }
-      summary.n_nodes = static_cast<long>(used_nodes.size()) + 8L * static_cast<long>(p.equipment.size());
+      summary.n_nodes = static_cast<long>(used_nodes.size()) + 8L * static_cast<long>(params.equipment.size());
 
       phase = "writing " + summary.mesh_path;
-      gmsh::option::setNumber("Mesh.MshFileVersion", p.msh_version);
+      gmsh::option::setNumber("Mesh.MshFileVersion", params.msh_version);
       gmsh::option::setNumber("Mesh.Binary", options.binary ? 1 : 0);
       gmsh::option::setNumber("Mesh.SaveAll", 0);
       gmsh::write(summary.mesh_path);
@@ -1159,17 +1171,17 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters, const CoachGe
   }
 
   for (const auto& [group, area] : summary.shell_area) {
-    const CoachShellRegion& r = p.shells.at(region_of_group(group));
-    summary.shell_mass += area * p.steel.rho * r.thickness;
-    summary.shell_nonstructural_mass += area * r.nonstructural_mass;
+    const CoachShellRegion& shell = params.shells.at(region_of_group(group));
+    summary.shell_mass += area * params.steel.rho * shell.thickness;
+    summary.shell_nonstructural_mass += area * shell.nonstructural_mass;
   }
   for (const auto& [group, length] : summary.beam_length) {
-    const CoachBeamSection& b = p.beams.at(group);
-    summary.beam_mass += length * p.steel.rho * b.area;
-    summary.beam_nonstructural_mass += length * b.nonstructural_mass;
+    const CoachBeamSection& section = params.beams.at(group);
+    summary.beam_mass += length * params.steel.rho * section.area;
+    summary.beam_nonstructural_mass += length * section.nonstructural_mass;
   }
-  write_model_file(summary.model_path, p, options, summary, beam_groups, false);
-  write_model_file(summary.suspended_model_path, p, options, summary, beam_groups, true);
+  write_model_file(summary.model_path, params, options, summary, beam_groups, false);
+  write_model_file(summary.suspended_model_path, params, options, summary, beam_groups, true);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

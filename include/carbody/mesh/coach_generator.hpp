@@ -24,8 +24,10 @@
 /// Equipment item k (point mass at its centre of gravity, inertia of a uniform box unless given)
 /// hangs on 4 zero-length mounts: leg node (RBE2 slave of the mass node, group Ek_leg_i) and frame
 /// node (group Ek_frame_i) coincide at the mount point; the mount spring joins them; the frame node
-/// is the reference of an RBE3 over the underframe nodes of the mount's pad footprint (groups
-/// Ek_pads_i, union Ek_pads). Per-mount stiffness from the suspension frequency f:
+/// is the reference of an RBE3 over the floor/underframe nodes of the mount's pad footprint
+/// |x − x_m|, |y − y_m| ≤ max(pad_half_width, 1.01 h) (groups Ek_pads_i, union Ek_pads; at least 3
+/// nodes spread in x and y, else InputError). Mount x not on a cross member adds an
+/// equipment_bearers line there. Per-mount stiffness from the suspension frequency f:
 ///   k_z = m (2π f)² / 4,  k_y = lateral_ratio · k_z,  k_x = longitudinal_ratio · k_z,
 /// so the item's bounce on a rigid body is at f (its bounce is uncoupled from its rotations when
 /// the mounts are symmetric about the centre of gravity).
@@ -37,6 +39,7 @@
 ///   m = Σ_regions A_r (ρ t_m,r + m_ns,r) + Σ_beams ℓ_g (ρ A_g + m_ns,g) + Σ_items m_k.
 /// Limitations: isotropic equivalent sheets (the corrugated trough floor is orthotropic), no beam
 /// eccentricity, no tumblehome, straight side walls; the body is symmetric except the equipment.
+/// Scaling: linear; h = 0.02 m gives 614k nodes in ~6 s (meshes/icf_coach/README.md).
 /// Gmsh keeps global state: generate_coach() opens and closes one Gmsh session; do not call it
 /// while another thread uses Gmsh.
 #include <carbody/core/types.hpp>
