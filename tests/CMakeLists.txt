@@ -45,6 +45,11 @@ carbody_add_gtest(test_pipeline LABEL regression
   LIBS carbody::pipeline VTK::IOXML)
 add_dependencies(test_pipeline carbody)
 
+# The parametric ICF coach generator end to end (generate at h = 0.5 m, read back, solve).
+carbody_add_gtest(test_coach LABEL regression
+  SOURCES regression/test_coach.cpp
+  LIBS carbody::pipeline carbody::mesh_gen)
+
 carbody_add_gtest(test_dva LABEL unit
   SOURCES unit/dva/test_dva.cpp
   LIBS carbody::dva)
