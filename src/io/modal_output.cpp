@@ -21,7 +21,10 @@ void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
     for (const char* prefix : {"participation_", "effective_mass_", "cumulative_fraction_"}) {
       for (const char* d : kDirections) out << "," << prefix << d;
     }
-    out << ",relative_residual,label,label_fraction,rigid_fraction,beam_fraction,equipment_fraction\n";
+    out << ",relative_residual,label,label_fraction,rigid_fraction,beam_fraction,equipment_fraction,secondary_label,"
+           "secondary_fraction";
+    for (const char* name : shape_component_names()) out << ",fraction_" << name;
+    out << "\n";
     out << std::setprecision(10);
     const ModalResult& r = outcome.modal;
     const ParticipationTable& p = outcome.participation;
@@ -34,9 +37,11 @@ void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
       if (i < static_cast<int>(outcome.labels.size())) {
         const ModeLabel& l = outcome.labels[i];
         out << ",\"" << l.label << "\"," << l.fraction << "," << l.rigid_fraction << "," << l.beam_fraction << ","
-            << l.equipment_fraction;
+            << l.equipment_fraction << ",\"" << l.secondary_label << "\"," << l.secondary_fraction;
+        for (double c : l.components) out << "," << c;
       } else {
-        out << ",,,,,";
+        out << ",,,,,,,";
+        for (int j = 0; j < kNumShapeComponents; ++j) out << ",";
       }
       out << "\n";
     }
@@ -78,7 +83,11 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   j["n_inactive_dofs"] = o.n_inactive_dofs;
   j["n_mass_floor_dofs"] = o.n_mass_floor_dofs;
   json labels = json::array();
-  for (const auto& l : o.labels) labels.push_back({{"label", l.label}, {"fraction", l.fraction}});
+  for (const auto& l : o.labels) {
+    json entry = {{"label", l.label}, {"fraction", l.fraction}};
+    if (!l.secondary_label.empty()) entry["secondary"] = {{"label", l.secondary_label}, {"fraction", l.secondary_fraction}};
+    labels.push_back(entry);
+  }
   j["labels"] = labels;
   json frequencies = json::array();
   for (int i = 0; i < o.modal.n_modes(); ++i) frequencies.push_back(frequency_hz(o.modal.omega2(i)));
@@ -92,6 +101,7 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
 }
 
 void print_mode_table(std::ostream& out, const SolveOutcome& o) {
+  constexpr int kShapeWidth = 56;  // "local: end_wall_front (0.25) + diagonal distortion (0.22)"
   const ModalResult& r = o.modal;
   const MassProperties& m = o.mass;
   out << "carbody normal modes: " << o.model_file << " (input units " << o.input_units << ", results in SI)\n";
@@ -101,19 +111,15 @@ void print_mode_table(std::ostream& out, const SolveOutcome& o) {
   out << "  " << r.n_modes() << " modes up to " << std::setprecision(2) << o.fmax_hz << " Hz"
       << (r.capped ? " (capped by max_modes)" : "") << "; Sturm count " << r.sturm_count << "; rigid modes "
       << o.rigid.found << " (expected " << o.rigid.expected << ")\n\n";
-  out << "  mode  frequency [Hz]  shape (energy fraction)              eff. mass fraction x      y      z   residual\n";
+  out << "  mode  frequency [Hz]  " << std::left << std::setw(kShapeWidth) << "shape (energy fraction)" << std::right
+      << "  eff. mass fraction x      y      z   residual\n";
   for (int i = 0; i < r.n_modes(); ++i) {
     const double fraction_x = o.participation.reference(0) > 0 ? o.participation.effective_mass(i, 0) / o.participation.reference(0) : 0;
     const double fraction_y = o.participation.reference(1) > 0 ? o.participation.effective_mass(i, 1) / o.participation.reference(1) : 0;
     const double fraction_z = o.participation.reference(2) > 0 ? o.participation.effective_mass(i, 2) / o.participation.reference(2) : 0;
-    std::string shape;
-    if (i < static_cast<int>(o.labels.size())) {
-      std::ostringstream text;
-      text << o.labels[i].label << " (" << std::fixed << std::setprecision(2) << o.labels[i].fraction << ")";
-      shape = text.str();
-    }
+    const std::string shape = i < static_cast<int>(o.labels.size()) ? o.labels[i].text() : std::string();
     out << "  " << std::setw(4) << i + 1 << "  " << std::setw(14) << std::setprecision(4) << frequency_hz(r.omega2(i))
-        << "  " << std::left << std::setw(36) << shape << std::right << " " << std::setw(20) << std::setprecision(4) << fraction_x << " " << std::setw(6) << fraction_y << " "
+        << "  " << std::left << std::setw(kShapeWidth) << shape << std::right << " " << std::setw(20) << std::setprecision(4) << fraction_x << " " << std::setw(6) << fraction_y << " "
         << std::setw(6) << fraction_z << "   " << std::scientific << std::setprecision(1)
         << (i < r.relative_residual.size() ? r.relative_residual(i) : NAN) << std::fixed << "\n";
   }

@@ -464,14 +464,23 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
   field_data->AddArray(string_array("scale_basis_legend", {"translation", "rotation"}));
   field_data->AddArray(string_array("mode_array_names", names));
   if (!outcome.labels.empty()) {
-    std::vector<std::string> labels;
-    std::vector<double> fractions;
+    std::vector<std::string> labels, secondary;
+    std::vector<double> fractions, secondary_fractions, components;
     for (const auto& label : outcome.labels) {
       labels.push_back(label.label);
       fractions.push_back(label.fraction);
+      secondary.push_back(label.secondary_label);
+      secondary_fractions.push_back(label.secondary_fraction);
+      components.insert(components.end(), label.components.begin(), label.components.end());
     }
     field_data->AddArray(string_array("mode_labels", labels));
     field_data->AddArray(double_array("mode_label_fractions", fractions));
+    field_data->AddArray(string_array("mode_secondary_labels", secondary));
+    field_data->AddArray(double_array("mode_secondary_label_fractions", secondary_fractions));
+    // Energy shares of the elastic motion per shape component (post/mode_labels.hpp).
+    vtkSmartPointer<vtkDoubleArray> shares = double_array("mode_shape_fractions", components, kNumShapeComponents);
+    for (int j = 0; j < kNumShapeComponents; ++j) shares->SetComponentName(j, shape_component_names()[j]);
+    field_data->AddArray(shares);
   }
   field_data->AddArray(
       string_array("normalization", {"mode array i = scale_factors[i] * mass-normalised "

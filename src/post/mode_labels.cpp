@@ -3,6 +3,8 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace carbody {
 
@@ -73,6 +75,19 @@ std::string ordinal(int k) {
 
 }  // namespace
 
+const std::array<const char*, kNumShapeComponents>& shape_component_names() {
+  static const std::array<const char*, kNumShapeComponents> names = {
+      "vertical_bending", "lateral_bending", "torsion", "longitudinal", "breathing", "rhombic", "equipment", "local"};
+  return names;
+}
+
+std::string ModeLabel::text() const {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << label << " (" << fraction << ")";
+  if (!secondary_label.empty()) out << " + " << secondary_label << " (" << secondary_fraction << ")";
+  return out.str();
+}
+
 std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const ModalResult& result,
                                    const ModeLabelOptions& options) {
   const Mesh& mesh = model.mesh;
@@ -109,17 +124,22 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const
   }
   std::vector<double> node_mass(n_nodes, 0.0);
   for (const auto& nm : node_masses) node_mass[nm.node] += nm.mass;
-  std::vector<int> massive;
+  std::vector<char> is_point_mass(n_nodes, 0);
+  for (const auto& mass : model.point_masses) is_point_mass[mass.node] = 1;
+  std::vector<int> massive, body;  // body: the structure, without the point-mass nodes
+  Vec3 body_low = Vec3::Constant(1e300), body_high = Vec3::Constant(-1e300);
   double total_mass = 0.0;
   Vec3 center = Vec3::Zero();
-  Vec3 low = Vec3::Constant(1e300), high = Vec3::Constant(-1e300);
   for (int n = 0; n < n_nodes; ++n) {
     if (node_mass[n] <= 0.0) continue;
     massive.push_back(n);
+    if (!is_point_mass[n]) {
+      body.push_back(n);
+      body_low = body_low.cwiseMin(mesh.coordinates(n));
+      body_high = body_high.cwiseMax(mesh.coordinates(n));
+    }
     total_mass += node_mass[n];
     center += node_mass[n] * mesh.coordinates(n);
-    low = low.cwiseMin(mesh.coordinates(n));
-    high = high.cwiseMax(mesh.coordinates(n));
   }
   // Rigid labels only for a body that is not held by supports (springs to ground are fine: a car
   // body on its suspension has rigid-like bounce and pitch); a cantilever's first mode is not rigid.
@@ -133,12 +153,12 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const
 
   // Slices along x, side walls, roof and floor.
   const int n_sections = std::max(1, options.n_sections);
-  const double length = std::max(high.x() - low.x(), 1e-12);
+  const double length = std::max(body_high.x() - body_low.x(), 1e-12);
   std::vector<std::vector<int>> slices(n_sections);
   std::vector<Vec3> slice_center(n_sections, Vec3::Zero());
   std::vector<double> slice_mass(n_sections, 0.0);
-  for (int n : massive) {
-    const int s = std::min(n_sections - 1, static_cast<int>((mesh.coordinates(n).x() - low.x()) / length * n_sections));
+  for (int n : body) {
+    const int s = std::min(n_sections - 1, static_cast<int>((mesh.coordinates(n).x() - body_low.x()) / length * n_sections));
     slices[s].push_back(n);
     slice_center[s] += node_mass[n] * mesh.coordinates(n);
     slice_mass[s] += node_mass[n];
@@ -146,8 +166,10 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const
   for (int s = 0; s < n_sections; ++s) {
     if (slice_mass[s] > 0.0) slice_center[s] /= slice_mass[s];
   }
-  const double half_width = std::max(std::abs(high.y() - center.y()), std::abs(low.y() - center.y()));
-  const double height = high.z() - low.z();
+  // Section fields scale with the half width and height (floored at 1e-3 L for beam lines, whose
+  // section fields then vanish with their round-off lateral coordinates).
+  const double half_width = std::max(0.5 * (body_high.y() - body_low.y()), 1e-3 * length);
+  const double half_height = std::max(0.5 * (body_high.z() - body_low.z()), 1e-3 * length);
 
   for (int mode = 0; mode < result.n_modes(); ++mode) {
     ModeLabel& label = labels[mode];
@@ -193,17 +215,12 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const
       continue;
     }
 
-    // Shares of the parts.
+    // Shares of the parts (of T, before removing the rigid motion: the dominant group).
     std::vector<double> share(owners.size(), 0.0);
     for (const auto& nm : node_masses) share[nm.owner] += nm.mass * t.segment<3>(3 * nm.node).squaredNorm();
-    int best_part = 0, best_mass = -1;
-    for (std::size_t o = 0; o < owners.size(); ++o) {
-      if (share[o] > share[best_part]) best_part = static_cast<int>(o);
-      if (owner_is_mass[o] && (best_mass < 0 || share[o] > share[best_mass])) best_mass = static_cast<int>(o);
-    }
+    const int best_part = static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
     label.dominant_group = owners[best_part];
     label.dominant_group_fraction = share[best_part] / kinetic;
-    if (best_mass >= 0) label.equipment_fraction = share[best_mass] / kinetic;
     // Whole-body rigid motion.
     const RigidFit rigid = fit_rigid(mesh, massive, node_mass, t, center);
     label.rigid_fraction = rigid.energy / kinetic;
@@ -222,77 +239,123 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const
       label.fraction = label.rigid_fraction;
       continue;
     }
-    if (best_mass >= 0 && label.equipment_fraction > options.equipment_fraction_min) {
-      label.label = "equipment: " + owners[best_mass];
-      label.fraction = label.equipment_fraction;
+    for (int n : massive) t.segment<3>(3 * n) -= rigid_rows(mesh.coordinates(n) - center) * rigid.parameters;
+    double elastic = 0.0;
+    for (int n : massive) elastic += node_mass[n] * t.segment<3>(3 * n).squaredNorm();
+    if (!(elastic > 0.0)) {
+      label.label = "rigid";
+      label.fraction = label.rigid_fraction;
       continue;
     }
-    for (int n : massive) t.segment<3>(3 * n) -= rigid_rows(mesh.coordinates(n) - center) * rigid.parameters;
-    const double elastic = kinetic - rigid.energy;
+    auto& part = label.components;
+    auto index = [](ShapeComponent c) { return static_cast<int>(c); };
 
-    // Slice-wise rigid motion: the beam-like part.
+    // Slice-wise rigid motion of the structure: the beam-like part.
     std::vector<double> uz(n_sections, 0.0), uy(n_sections, 0.0), ux(n_sections, 0.0), rx(n_sections, 0.0);
-    double e_vertical = 0.0, e_lateral = 0.0, e_longitudinal = 0.0, e_torsion = 0.0, beam_energy = 0.0;
+    double e_beam[4] = {0.0, 0.0, 0.0, 0.0};  // vertical, lateral, torsion, longitudinal
+    std::vector<Vec6> slice_motion(n_sections, Vec6::Zero());
+    std::vector<std::array<double, 4>> slice_split(n_sections, std::array<double, 4>{0.0, 0.0, 0.0, 0.0});
     Eigen::VectorXd residual = t;
     for (int s = 0; s < n_sections; ++s) {
       if (slices[s].empty()) continue;
       const RigidFit fit = fit_rigid(mesh, slices[s], node_mass, t, slice_center[s]);
-      beam_energy += fit.energy;
-      ux[s] = fit.parameters(0);
-      uy[s] = fit.parameters(1);
-      uz[s] = fit.parameters(2);
-      rx[s] = fit.parameters(3);
-      e_longitudinal += fit.normal(0, 0) * ux[s] * ux[s];
-      e_lateral += fit.normal(1, 1) * uy[s] * uy[s];
-      e_vertical += fit.normal(2, 2) * uz[s] * uz[s];
-      e_torsion += fit.normal(3, 3) * rx[s] * rx[s];
-      for (int n : slices[s]) residual.segment<3>(3 * n) -= rigid_rows(mesh.coordinates(n) - slice_center[s]) * fit.parameters;
-    }
-    label.beam_fraction = elastic > 0.0 ? beam_energy / elastic : 0.0;
-    if (label.beam_fraction > options.beam_fraction_min) {
-      const double parts[4] = {e_vertical, e_lateral, e_torsion, e_longitudinal};
-      const int best = static_cast<int>(std::max_element(parts, parts + 4) - parts);
-      const double sum = e_vertical + e_lateral + e_torsion + e_longitudinal;
-      switch (best) {
-        case 0: label.label = ordinal(std::max(1, sign_changes(uz) - 1)) + " vertical bending"; break;
-        case 1: label.label = ordinal(std::max(1, sign_changes(uy) - 1)) + " lateral bending"; break;
-        case 2: label.label = ordinal(std::max(1, sign_changes(rx))) + " torsion"; break;
-        default: label.label = ordinal(std::max(1, sign_changes(ux))) + " longitudinal"; break;
+      const Vec6& p = fit.parameters;
+      const Mat6& N = fit.normal;
+      ux[s] = p(0), uy[s] = p(1), uz[s] = p(2), rx[s] = p(3);
+      // pᵀNp split by the diagonal terms, scaled so that the parts add up to the fitted energy.
+      const double added[4] = {N(2, 2) * p(2) * p(2) + N(4, 4) * p(4) * p(4), N(1, 1) * p(1) * p(1) + N(5, 5) * p(5) * p(5),
+                               N(3, 3) * p(3) * p(3), N(0, 0) * p(0) * p(0)};
+      const double diagonal = N.diagonal().dot(p.cwiseProduct(p));
+      if (diagonal > 0.0) {
+        for (int j = 0; j < 4; ++j) {
+          slice_split[s][j] = added[j] / diagonal;
+          e_beam[j] += fit.energy * slice_split[s][j];
+        }
       }
-      label.fraction = label.beam_fraction * (sum > 0.0 ? parts[best] / sum : 0.0);
-      continue;
+      slice_motion[s] = p;
+      for (int n : slices[s]) residual.segment<3>(3 * n) -= rigid_rows(mesh.coordinates(n) - slice_center[s]) * p;
     }
+    // Equipment: each item's motion relative to the body section it hangs from (the slice's rigid
+    // motion at the item's centre of gravity) is its own; the rest of its energy rides with the
+    // section and joins that slice's beam-like shares.
+    int best_item = -1;
+    double best_item_energy = 0.0;
+    for (std::size_t k = 0; k < model.point_masses.size(); ++k) {
+      const PointMass& item = model.point_masses[k];
+      const Vec3& cg = mesh.coordinates(item.node);
+      const int s = std::clamp(static_cast<int>((cg.x() - body_low.x()) / length * n_sections), 0, n_sections - 1);
+      const Vec3 ride = slices[s].empty() ? Vec3::Zero() : Vec3(rigid_rows(cg - slice_center[s]) * slice_motion[s]);
+      const double e_total = item.mass * t.segment<3>(3 * item.node).squaredNorm();
+      const double e_relative = std::min(e_total, item.mass * (t.segment<3>(3 * item.node) - ride).squaredNorm());
+      part[index(ShapeComponent::Equipment)] += e_relative / elastic;
+      for (int j = 0; j < 4; ++j) e_beam[j] += (e_total - e_relative) * slice_split[s][j];
+      if (e_relative > best_item_energy) best_item_energy = e_relative, best_item = static_cast<int>(k);
+    }
+    label.equipment_fraction = best_item_energy / elastic;
+    part[index(ShapeComponent::VerticalBending)] = e_beam[0] / elastic;
+    part[index(ShapeComponent::LateralBending)] = e_beam[1] / elastic;
+    part[index(ShapeComponent::Torsion)] = e_beam[2] / elastic;
+    part[index(ShapeComponent::Longitudinal)] = e_beam[3] / elastic;
+    label.beam_fraction = (e_beam[0] + e_beam[1] + e_beam[2] + e_beam[3]) / elastic;
 
-    // Cross-section deformation: breathing and diagonal (rhombic) distortion from the residual.
-    double e_breathing = 0.0, e_racking = 0.0;
+    // Cross-section deformation of the residual: lateral stretch, vertical stretch, pure shear.
+    double e_breathing = 0.0, e_rhombic = 0.0;
     for (int s = 0; s < n_sections; ++s) {
-      double m_left = 0, m_right = 0, m_roof = 0, m_floor = 0;
-      double v_left = 0, v_right = 0, v_roof = 0, v_floor = 0;
+      if (slices[s].empty()) continue;
+      Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
       for (int n : slices[s]) {
-        const Vec3& x = mesh.coordinates(n);
-        const double m = node_mass[n], v = residual(3 * n + 1);
-        if (x.y() - center.y() > 0.8 * half_width) m_left += m, v_left += m * v;
-        if (x.y() - center.y() < -0.8 * half_width) m_right += m, v_right += m * v;
-        if (x.z() > high.z() - 0.2 * height) m_roof += m, v_roof += m * v;
-        if (x.z() < low.z() + 0.2 * height) m_floor += m, v_floor += m * v;
+        const Vec3 r = mesh.coordinates(n) - slice_center[s];
+        Eigen::Matrix<double, 3, 3> B = Eigen::Matrix<double, 3, 3>::Zero();  // columns: fields at the node
+        B(1, 0) = r.y() / half_width;
+        B(2, 1) = r.z() / half_height;
+        B(1, 2) = r.z() / half_height;
+        B(2, 2) = r.y() / half_width;
+        N.noalias() += node_mass[n] * B.transpose() * B;
+        rhs.noalias() += node_mass[n] * B.transpose() * residual.segment<3>(3 * n);
       }
-      if (m_left > 0 && m_right > 0) {
-        const double d = 0.5 * (v_left / m_left - v_right / m_right);
-        e_breathing += (m_left + m_right) * d * d;
-      }
-      if (m_roof > 0 && m_floor > 0) {
-        const double d = 0.5 * (v_roof / m_roof - v_floor / m_floor);
-        e_racking += (m_roof + m_floor) * d * d;
+      if (N.trace() <= 0.0) continue;
+      const Eigen::Vector3d q = Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix3d>(N).solve(rhs);
+      const double fitted = q.dot(N * q), diagonal = N.diagonal().dot(q.cwiseProduct(q));
+      if (diagonal <= 0.0) continue;
+      e_breathing += fitted * (N(0, 0) * q(0) * q(0) + N(1, 1) * q(1) * q(1)) / diagonal;
+      e_rhombic += fitted * N(2, 2) * q(2) * q(2) / diagonal;
+      for (int n : slices[s]) {
+        const Vec3 r = mesh.coordinates(n) - slice_center[s];
+        residual(3 * n + 1) -= q(0) * r.y() / half_width + q(2) * r.z() / half_height;
+        residual(3 * n + 2) -= q(1) * r.z() / half_height + q(2) * r.y() / half_width;
       }
     }
-    const double f_breathing = elastic > 0 ? e_breathing / elastic : 0.0;
-    const double f_racking = elastic > 0 ? e_racking / elastic : 0.0;
-    if (std::max(f_breathing, f_racking) > options.section_fraction_min) {
-      label.label = f_breathing >= f_racking ? "breathing" : "diagonal distortion";
-      label.fraction = std::max(f_breathing, f_racking);
-    } else {
-      label.label = "local: " + label.dominant_group;
-      label.fraction = label.dominant_group_fraction;
+    part[index(ShapeComponent::Breathing)] = e_breathing / elastic;
+    part[index(ShapeComponent::Rhombic)] = e_rhombic / elastic;
+    double accounted = 0.0;
+    for (int j = 0; j < kNumShapeComponents; ++j) {
+      if (j != index(ShapeComponent::Local)) accounted += part[j];
+    }
+    part[index(ShapeComponent::Local)] = std::max(0.0, 1.0 - accounted);
+    // The group that carries most of what the fits leave (the panel).
+    std::vector<double> rest(owners.size(), 0.0);
+    for (const auto& nm : node_masses) {
+      if (!owner_is_mass[nm.owner]) rest[nm.owner] += nm.mass * residual.segment<3>(3 * nm.node).squaredNorm();
+    }
+    const int panel = static_cast<int>(std::max_element(rest.begin(), rest.end()) - rest.begin());
+
+    // Candidates: the largest share names the mode, the second largest is the secondary label.
+    std::vector<std::pair<double, std::string>> candidates = {
+        {part[index(ShapeComponent::VerticalBending)], ordinal(std::max(1, sign_changes(uz) - 1)) + " vertical bending"},
+        {part[index(ShapeComponent::LateralBending)], ordinal(std::max(1, sign_changes(uy) - 1)) + " lateral bending"},
+        {part[index(ShapeComponent::Torsion)], ordinal(std::max(1, sign_changes(rx))) + " torsion"},
+        {part[index(ShapeComponent::Longitudinal)], ordinal(std::max(1, sign_changes(ux))) + " longitudinal"},
+        {part[index(ShapeComponent::Breathing)], "breathing"},
+        {part[index(ShapeComponent::Rhombic)], "diagonal distortion"},
+        {part[index(ShapeComponent::Local)], "local: " + owners[panel]}};
+    if (best_item >= 0) candidates.push_back({label.equipment_fraction, "equipment: " + model.point_masses[best_item].name});
+    std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    label.label = candidates[0].second;
+    label.fraction = candidates[0].first;
+    if (candidates.size() > 1 && candidates[1].first >= options.secondary_fraction_min) {
+      label.secondary_label = candidates[1].second;
+      label.secondary_fraction = candidates[1].first;
     }
   }
   return labels;

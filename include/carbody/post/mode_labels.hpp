@@ -12,25 +12,37 @@
 ///     than `rigid_fraction_min` of T → "rigid: longitudinal | sway | bounce | roll | pitch | yaw"
 ///     by the largest kinetic term (m v² per translation, θᵀJθ per rotation about the CG). Only
 ///     for models without fixed supports (springs to ground allowed).
-///  2. Equipment: if one point mass carries more than half of T → "equipment: <name>".
-///  3. Beam-like: the body is cut into `n_sections` slices along x; in each slice the
-///     mass-weighted rigid motion of its nodes (after removing step 2's rigid part) is fitted. The
-///     fitted energy fraction is `beam_fraction`. When it exceeds `beam_fraction_min`, the slice
-///     motions u_z(x), u_y(x), θ_x(x), u_x(x) give "vertical bending k", "lateral bending k",
-///     "torsion k" or "longitudinal k" by the largest energy; k counts the sign changes along x
-///     (free-free: 2 nodes → 1st bending, 1 node → 1st torsion).
-///  4. Cross-section deformation (the rest): side-wall nodes (|y| > 0.8 y_max) give, per slice, the
-///     breathing amplitude (u_y,left − u_y,right)/2; roof and floor nodes (top and bottom 20 % of
-///     the height) give the racking amplitude (u_y,roof − u_y,floor)/2 of the diagonal (rhombic)
-///     distortion; their energies against T give "breathing" / "diagonal distortion" when above
-///     `section_fraction_min`; otherwise the physical group with the largest share of T gives
-///     "local: <group>" (a panel mode).
+///  2. Energy partition of the elastic part T_e = T − T_rigid (global rigid fit removed), every
+///     share a fraction of T_e:
+///     - beam-like: the structure without the point masses is cut into `n_sections` slices along
+///       x; the mass-weighted rigid motion (t, θ) of each slice is fitted and its energy split by
+///       the diagonal terms of the 6×6 normal matrix N: vertical bending N_zz t_z² + N_θyθy θ_y²,
+///       lateral bending N_yy t_y² + N_θzθz θ_z², torsion N_θxθx θ_x², longitudinal N_xx t_x²;
+///     - equipment: m_k |u_k − u_s(c_k)|² of each point mass k, its motion relative to the rigid
+///       motion u_s of the slice s it hangs from, evaluated at its centre of gravity c_k (the
+///       share of all items is the equipment component, the largest single item the candidate
+///       for the label); the rest of its energy, m_k |u_k|² minus that, rides with the section
+///       and is added to the slice's beam-like shares in their proportion;
+///     - cross-section deformation: the residual of the slice fits is fitted, slice by slice, on
+///       three section fields about the slice centroid (y₀, z₀), with half width b and half
+///       height h of the structure: lateral stretch (u_y = (y − y₀)/b: side walls in anti-phase),
+///       vertical stretch (u_z = (z − z₀)/h: roof against floor), together "breathing", and the
+///       pure shear of the section u_y = (z − z₀)/h, u_z = (y − y₀)/b, "diagonal distortion"
+///       (rhombic: one diagonal lengthens, the other shortens);
+///     - local: what the fits leave, T_e minus all the above, attributed to the group with the
+///       largest share of the remaining motion ("local: <group>", a panel mode).
+///     The label is the largest share ("equipment: <name>", "k-th vertical bending", "k-th lateral
+///     bending", "k-th torsion", "k-th longitudinal", "breathing", "diagonal distortion", "local:
+///     <group>"); the second largest, when at least `secondary_fraction_min`, is the secondary
+///     label (printed as "label + secondary"). k counts the sign changes of the slice motion
+///     along x (free-free: 2 nodes → 1st bending, 1 node → 1st torsion).
 /// Limitation: assumes a car body elongated along global x; labels of strongly coupled modes pick
 /// the dominant mechanism and report its fraction.
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/model/model.hpp>
 #include <carbody/solver/modal_solver.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -38,23 +50,34 @@ namespace carbody {
 
 struct ModeLabelOptions {
   int n_sections = 20;
-  double equipment_fraction_min = 0.5;
   double rigid_fraction_min = 0.9;
-  double beam_fraction_min = 0.6;
-  double section_fraction_min = 0.25;
+  double secondary_fraction_min = 0.2;
   /// A mass-normalised mode (φᵀMφ = 1) whose translational energy is below this is a rotation
   /// mode (torsion of beam lines): labelled from the nodal rotations per slice.
   double rotational_share = 0.05;
 };
 
+/// The shares of step 2, in the order of shape_component_names().
+enum class ShapeComponent { VerticalBending, LateralBending, Torsion, Longitudinal, Breathing, Rhombic, Equipment, Local };
+constexpr int kNumShapeComponents = 8;
+/// "vertical_bending", "lateral_bending", "torsion", "longitudinal", "breathing", "rhombic",
+/// "equipment", "local" (column names of modes.csv).
+const std::array<const char*, kNumShapeComponents>& shape_component_names();
+
 struct ModeLabel {
   std::string label;
   double fraction = 0.0;          ///< the energy fraction behind the label
-  double rigid_fraction = 0.0;    ///< step 2
-  double beam_fraction = 0.0;     ///< step 3 (of the non-rigid part)
-  double equipment_fraction = 0.0;  ///< largest point-mass share
+  std::string secondary_label;    ///< second largest share when ≥ secondary_fraction_min, else empty
+  double secondary_fraction = 0.0;
+  double rigid_fraction = 0.0;    ///< step 1 (of T)
+  double beam_fraction = 0.0;     ///< beam-like share of T_e (vertical + lateral + torsion + longitudinal)
+  double equipment_fraction = 0.0;  ///< largest point-mass share of T_e
+  /// Step 2 shares of T_e (zero for rigid and rotation-only modes); they sum to 1.
+  std::array<double, kNumShapeComponents> components{};
   std::string dominant_group;     ///< group (or point mass) with the largest share of T
   double dominant_group_fraction = 0.0;
+  /// "label (0.87)" or "label (0.45) + secondary (0.30)".
+  std::string text() const;
 };
 
 std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs, const ModalResult& result,
