@@ -2,6 +2,8 @@
 //  - a free-free rectangular bar (Iy < Iz): 6 rigid modes, then vertical bending (x–z) before
 //    lateral bending (x–y), the 2nd vertical bending, and the beam's torsion modes;
 //  - a beam carrying a mass on a soft spring: the mode at √(k/m)/2π is the equipment mode;
+//  - a beam carrying a heavy mass on a stiff mount: the item rides with the 1st bending, which
+//    stays "1st vertical bending" (equipment energy is the motion relative to the section);
 //  - a free-free thin-walled square box tube of shells: bending pair, torsion at Bredt's value,
 //    cross-section distortion and breathing modes.
 #include <carbody/pipeline/solve_pipeline.hpp>
@@ -87,6 +89,47 @@ analysis: {fmax: 3}
   EXPECT_NEAR(frequency_hz(o.modal.omega2(equipment)), 2.0, 0.1);
 }
 
+TEST(ModeLabels, HeavyItemOnAStiffMountRidesWithTheBending) {
+  // 20 m beam, 942 kg (ρA L); an item of the same mass 0.3 m under the centre on a stiff mount:
+  // √(k/m)/2π = 60 Hz ≫ the 1st bending (0.80 Hz without the item, lower with it).
+  // The item carries about a fifth of the kinetic energy of the bending mode (it sits at the
+  // antinode), yet it only rides along: the bending share counts it, the equipment share not.
+  MshFile msh = line_mesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(20, 0, 0), 40);
+  const double m = 7850.0 * 0.006 * 20.0, k = m * std::pow(2 * kPi * 60.0, 2);
+  std::ostringstream yaml;
+  yaml << R"(mesh: mesh.msh
+materials:
+  steel: {E: 2.1e11, nu: 0.3, rho: 7850}
+beams:
+  - {group: beam, material: steel, area: 0.006, Iy: 1.8e-6, Iz: 5.0e-6, J: 4.0e-6, orientation: [0, 1, 0]}
+point_masses:
+  - {name: item, position: [10, 0, -0.3], mass: )" << m << R"(, inertia: [10, 10, 10, 0, 0, 0]}
+springs:
+  - {name: mount, from: item, to: [10, 0, 0], stiffness: [)" << k << ", " << k << ", " << k << R"(, 1e7, 1e7, 1e7]}
+analysis: {fmax: 3}
+)";
+  const std::string dir = fresh_directory("labels_riding_item");
+  msh.write(dir + "/mesh.msh");
+  write_text(dir + "/model.yaml", yaml.str());
+  const Model model = read_model(dir + "/model.yaml");
+  const SolveOutcome o = solve_model(model, false);
+  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_GE(o.labels.size(), 7u);
+  const ModeLabel& bending = o.labels[6];
+  EXPECT_EQ(bending.label, "1st vertical bending") << bending.text();
+  EXPECT_GT(bending.fraction, 0.9);
+  EXPECT_LT(bending.equipment_fraction, 0.05);
+  // The item's absolute share m |φ|² (φᵀMφ = 1) is above 0.15: an absolute-energy criterion would
+  // put the bending share below 0.85 and the equipment share above 0.15.
+  const Eigen::VectorXd phi = o.dofs->expand(o.modal.modes.col(6));
+  const int node = model.point_masses.at(0).node;
+  EXPECT_GT(m * phi.segment<3>(kDofsPerNode * node).squaredNorm(), 0.15);
+  // The shares partition the elastic energy.
+  double sum = 0.0;
+  for (double c : bending.components) sum += c;
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+}
+
 TEST(ModeLabels, BoxTubeBendingTorsionDistortionAndBreathing) {
   // Free-free steel box tube 20 × 2 × 2 m, walls 50 mm, 0.5 m quads.
   // Bredt torsion: J = 4 A_m² t / s = 0.4 m⁴, I_p = 2 I = 0.5333 m⁴ → f = 1/(2L) √(GJ/(ρ I_p)) = 69.4 Hz
@@ -115,4 +158,16 @@ analysis: {fmax: 75}
   EXPECT_NEAR(frequency_hz(o.modal.omega2(torsion)), 69.4, 0.04 * 69.4);
   // The lowest flexible mode of an undiaphragmed box is the cross-section distortion.
   EXPECT_EQ(o.labels[6].label, "diagonal distortion");
+  EXPECT_GT(o.labels[6].fraction, 0.5) << o.labels[6].text();
+  const int breathing = first_mode_with(o, "breathing");
+  ASSERT_GE(breathing, 6);
+  EXPECT_GT(o.labels[breathing].fraction, 0.5) << o.labels[breathing].text();
+  for (int i = 6; i < static_cast<int>(o.labels.size()); ++i) {
+    double sum = 0.0;
+    for (double c : o.labels[i].components) {
+      EXPECT_GE(c, -1e-12);
+      sum += c;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-9) << "mode " << i + 1 << ": " << o.labels[i].text();
+  }
 }
