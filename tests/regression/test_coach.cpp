@@ -282,3 +282,32 @@ TEST(Coach, BadParametersAreReportedTogether) {
     EXPECT_NE(message.find("shells.roof.thickness"), std::string::npos) << message;
   }
 }
+
+TEST(Coach, DefaultParametersMatchThePaperMassAndFirstVerticalBending) {
+  // The committed parameters (stiff initial mounts, 25–35 Hz) at h = 0.5 m. References: the seed
+  // paper's body mass 37,960 kg and its Table 1 first vertical bending 12.14 Hz (the calibration
+  // targets, SEED.md). The coarse mesh is stiffer than the default h = 0.15 m (meshes/icf_coach/README.md:
+  // +1.5 % at h = 0.5 m), hence 3 %. The automatic labels (post/mode_labels.hpp) must name the modes.
+  CoachParameters p = read_coach_parameters(std::string(CARBODY_SOURCE_DIR) + "/meshes/icf_coach/coach_params.yaml");
+  p.fmax_hz = 13.0;
+  CoachGeneratorOptions options;
+  options.out_dir = work_directory("coach_default");
+  options.element_size = kTestElementSize;
+  const CoachMeshSummary summary = generate_coach(p, options);
+  const SolveOutcome o = solve_model(read_model(summary.model_path), false);
+  ASSERT_EQ(o.status, "ok") << o.message;
+  EXPECT_NEAR(o.mass.mass, 37960.0, 0.001 * 37960.0);
+  ASSERT_EQ(o.labels.size(), static_cast<std::size_t>(o.modal.n_modes()));
+  int bending = -1;
+  for (int i = 0; i < o.modal.n_modes(); ++i) {
+    if (o.labels[i].label == "1st vertical bending") {
+      bending = i;
+      break;
+    }
+  }
+  ASSERT_GE(bending, 6) << "no mode labelled 1st vertical bending below 13 Hz";
+  EXPECT_GT(o.labels[bending].fraction, 0.6) << o.labels[bending].text();
+  EXPECT_NEAR(frequency_hz(o.modal.omega2(bending)), 12.14, 0.03 * 12.14);
+  // Below it only the racking of the section (Table 1 modes 1–2: side-wall sway, rhombic).
+  for (int i = 6; i < bending; ++i) EXPECT_EQ(o.labels[i].label, "diagonal distortion") << "mode " << i + 1;
+}
