@@ -7,7 +7,7 @@
 title: ICF coach car body (seed paper, Table 1), parametric shell-beam model
 
 mesh:
-  size: 0.15              # element size h [m]; --size overrides (0.02: 614k nodes, the paper's size)
+  size: 0.20              # element size h [m] of the default model; --size overrides (0.02: 614k nodes, the paper's size)
   pad_half_width: 0.15    # half width of each mount's pad footprint (at least 1.01 h)
   msh_version: 4.1
 
