@@ -2,6 +2,8 @@
 // that a failed run leaves nothing half-written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cstdlib>
@@ -58,6 +60,15 @@ TEST(Cli, SolveWritesModesAndSummary) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("mode,frequency_hz,omega2,generalized_mass", 0), 0u) << header;
+  // Mode labels with their energy shares (post/mode_labels.hpp), one field per header column.
+  for (const char* column : {",label,label_fraction,", ",secondary_label,secondary_fraction,", ",fraction_vertical_bending,",
+                             ",fraction_breathing,fraction_rhombic,fraction_equipment,fraction_local"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  std::string row;
+  while (std::getline(csv, row)) {
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ',')) << row;
+  }
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/summary.json"));
   std::ifstream json(dir + "/out/summary.json");
   std::stringstream text;

@@ -269,6 +269,22 @@ TEST(VtkOutput, ModesVtuHoldsTheModelAndTheSolverEigenvectors) {
   EXPECT_EQ(n_rotation, n_modes);
   const std::vector<std::string> names = field_strings(grid, "mode_array_names");
   ASSERT_EQ(static_cast<int>(names.size()), n_modes);
+  // Mode labels and their energy shares (post/mode_labels.hpp) as field data.
+  const std::vector<std::string> labels = field_strings(grid, "mode_labels");
+  ASSERT_EQ(static_cast<int>(labels.size()), n_modes);
+  EXPECT_EQ(static_cast<int>(field_strings(grid, "mode_secondary_labels").size()), n_modes);
+  vtkDataArray* shares = grid->GetFieldData()->GetArray("mode_shape_fractions");
+  ASSERT_NE(shares, nullptr);
+  ASSERT_EQ(shares->GetNumberOfComponents(), kNumShapeComponents);
+  ASSERT_EQ(shares->GetNumberOfTuples(), n_modes);
+  for (int i = 0; i < n_modes; ++i) {
+    EXPECT_EQ(labels[i], s.outcome.labels[i].label);
+    EXPECT_NEAR(field_value(grid, "mode_label_fractions", i), s.outcome.labels[i].fraction, 1e-12);
+    for (int j = 0; j < kNumShapeComponents; ++j) {
+      EXPECT_NEAR(shares->GetComponent(i, j), s.outcome.labels[i].components[j], 1e-12);
+    }
+  }
+  EXPECT_STREQ(shares->GetComponentName(kNumShapeComponents - 1), "local");
 
   for (int i = 0; i < n_modes; ++i) {
     const double f = frequency_hz(s.outcome.modal.omega2(i));
