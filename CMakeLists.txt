@@ -107,7 +107,7 @@ target_link_libraries(carbody_dva PUBLIC carbody_core
 # --- mesh generators: the parametric ICF coach car body (Gmsh SDK, yaml-cpp) ---------------------
 add_library(carbody_mesh_gen src/mesh/coach_generator.cpp)
 add_library(carbody::mesh_gen ALIAS carbody_mesh_gen)
-target_link_libraries(carbody_mesh_gen PUBLIC carbody_core PRIVATE Gmsh::Gmsh yaml-cpp carbody_warnings)
+target_link_libraries(carbody_mesh_gen PUBLIC carbody_core PRIVATE carbody_io Gmsh::Gmsh yaml-cpp carbody_warnings)
 
 # --- ride: vertical rigid-flexible vehicle model, track spectra, Sperling / EN 12299 --------------
 add_library(carbody_ride
