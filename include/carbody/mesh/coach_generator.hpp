@@ -39,7 +39,8 @@
 ///   m = Σ_regions A_r (ρ t_m,r + m_ns,r) + Σ_beams ℓ_g (ρ A_g + m_ns,g) + Σ_items m_k.
 /// Limitations: isotropic equivalent sheets (the corrugated trough floor is orthotropic), no beam
 /// eccentricity, no tumblehome, straight side walls; the body is symmetric except the equipment.
-/// Scaling: linear; h = 0.02 m gives 614k nodes in ~6 s (meshes/icf_coach/README.md).
+/// Scaling: nodes ∝ 1/h²; h = 0.2 m (default) 8.5k nodes, h = 0.02 m 614k nodes in 12 s and
+/// 0.29 GB (meshes/icf_coach/README.md).
 /// Gmsh keeps global state: generate_coach() opens and closes one Gmsh session; do not call it
 /// while another thread uses Gmsh.
 #include <carbody/core/types.hpp>
@@ -108,7 +109,7 @@ struct CoachParameters {
   std::string source;  ///< the parameter file (for messages and the model-file header)
 
   // Mesh
-  double element_size = 0.15;   ///< h [m]
+  double element_size = 0.20;   ///< h [m] (the default model's)
   double pad_half_width = 0.15; ///< half width of a mount's pad footprint; at least 1.01 h [m]
   double msh_version = 4.1;     ///< 4.1 or 2.2
 
