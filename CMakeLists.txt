@@ -90,6 +90,18 @@ target_link_libraries(carbody_io PUBLIC carbody_core carbody_solver carbody_qual
                       PRIVATE Gmsh::Gmsh yaml-cpp nlohmann_json::nlohmann_json VTK::IOXML VTK::CommonCore
                               VTK::CommonDataModel carbody_warnings)
 
+# --- reduction: reduced modal bases and multibody exports (MBDyn .fem, SID_FEM, JSON) ------------
+add_library(carbody_reduction
+  src/reduction/interface_set.cpp
+  src/reduction/reduced_basis.cpp
+  src/reduction/modal_invariants.cpp
+  src/reduction/mbs_writers.cpp
+  src/reduction/reduce_pipeline.cpp
+)
+add_library(carbody::reduction ALIAS carbody_reduction)
+target_link_libraries(carbody_reduction PUBLIC carbody_solver carbody_core
+                      PRIVATE carbody_io nlohmann_json::nlohmann_json carbody_warnings)
+
 # --- dva: equipment as dynamic vibration absorbers (analytic beam, FE tuning, studies) ---------------
 add_library(carbody_dva
   src/dva/free_free_beam.cpp
@@ -121,7 +133,8 @@ target_link_libraries(carbody_ride PUBLIC carbody_dva carbody_core PRIVATE yaml-
 # --- pipeline + CLI --------------------------------------------------------------------------------
 add_library(carbody_pipeline src/pipeline/solve_pipeline.cpp)
 add_library(carbody::pipeline ALIAS carbody_pipeline)
-target_link_libraries(carbody_pipeline PUBLIC carbody_io carbody_solver carbody_quality carbody_dva carbody_ride PRIVATE carbody_warnings)
+target_link_libraries(carbody_pipeline PUBLIC carbody_io carbody_solver carbody_quality carbody_dva carbody_reduction carbody_ride
+                      PRIVATE carbody_warnings)
 
 add_executable(carbody src/app/main.cpp)
 target_link_libraries(carbody PRIVATE carbody_pipeline carbody_mesh_gen CLI11::CLI11 carbody_warnings)

@@ -42,6 +42,7 @@ carbody_add_gtest(test_pipeline LABEL regression
     regression/test_cli.cpp
     regression/test_mode_labels.cpp
     regression/test_vtk_output.cpp
+    regression/test_reduction.cpp
   LIBS carbody::pipeline VTK::IOXML)
 add_dependencies(test_pipeline carbody)
 

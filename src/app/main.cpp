@@ -4,6 +4,7 @@
 #include <carbody/dva/dva_pipeline.hpp>
 #include <carbody/mesh/coach_generator.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
+#include <carbody/reduction/reduce_pipeline.hpp>
 #include <carbody/ride/ride_indices.hpp>
 
 #include <CLI/CLI.hpp>
@@ -44,6 +45,34 @@ int main(int argc, char** argv) {
   dva_command->add_option("--response-at", dva.response_position, "FRF response point x [m] (default L/2)");
   dva_command->add_flag("-q,--quiet", dva.quiet, "no table on stdout");
 
+  carbody::ReduceOptions reduce;
+  std::string reduce_model_path, reduce_method = "free", reduce_formats = "mbdyn,sid,json", reduce_units = "SI";
+  double reduce_fmax = 0.0;
+  CLI::App* reduce_command = app.add_subcommand(
+      "reduce", "reduced flexible body for multibody codes: DIR/<stem>.fem (MBDyn), .SID_FEM (SIMPACK), .json (docs/mbs-export.md)");
+  reduce_command->add_option("model", reduce_model_path, "model file (.yaml, .inp, .bdf/.nas/.dat)")->required();
+  reduce_command->add_option("--out", reduce.out_dir, "output directory")->required();
+  reduce_command->add_option("--interface", reduce.interface_spec,
+                             "interface points, comma list of NAME (point mass, else group), node:ID, group:NAME, "
+                             "mass:NAME, X:Y:Z [m] (default: the model's interface: key)");
+  reduce_command->add_option("--output", reduce.output_spec, "output-only points, same syntax (exported, no attachment/constraint modes)");
+  CLI::Option* reduce_fmax_option =
+      reduce_command->add_option("--fmax", reduce_fmax, "band [Hz] of the normal / fixed-interface modes (overrides analysis.fmax)");
+  reduce_command->add_option("--method", reduce_method, "free (free-interface + residual attachment modes) or craig-bampton")
+      ->check(CLI::IsMember({"free", "craig-bampton"}))
+      ->capture_default_str();
+  reduce_command->add_flag_function("--no-orthonormalize", [&reduce](std::int64_t) { reduce.orthonormalize = false; },
+                                    "Craig-Bampton: keep the raw constraint and fixed-interface modes");
+  reduce_command->add_option("--format", reduce_formats, "comma list of mbdyn, sid, json")->capture_default_str();
+  reduce_command->add_option("--damping", reduce.damping_ratio, "modal damping ratio of every mode")->capture_default_str();
+  reduce_command->add_flag("--all-nodes", reduce.export_all_nodes, "export every FE node (and MBDyn group 11)");
+  reduce_command->add_flag("--keep-grounded-springs", reduce.keep_grounded_springs,
+                           "reduce with the springs to ground (default: left out, used for the check on springs)");
+  reduce_command->add_option("--units", reduce_units, "unit system of a .inp/.bdf deck, converted to SI on reading")
+      ->check(CLI::IsMember({"SI", "mm-t-s", "in-lbf-s"}, CLI::ignore_case))
+      ->default_val("SI");
+  reduce_command->add_flag("-q,--quiet", reduce.quiet, "no progress and no report");
+
   carbody::CoachGeneratorOptions coach;
   std::string coach_params = "meshes/icf_coach/coach_params.yaml";
   double coach_size = 0.0;
@@ -74,8 +103,15 @@ int main(int argc, char** argv) {
     if (*max_modes_option) solve.max_modes = max_modes;
     if (*solve_command) return carbody::run_solve(solve);
     if (*quality_command) return carbody::run_quality(quality);
-    if (*ride_command) return carbody::ride::run_ride(ride);
     if (*dva_command) return carbody::dva::run_dva(dva);
+    if (*ride_command) return carbody::ride::run_ride(ride);
+    if (*reduce_command) {
+      if (*reduce_fmax_option) reduce.fmax_hz = reduce_fmax;
+      reduce.method = reduce_method == "craig-bampton" ? carbody::ReductionMethod::CraigBampton
+                                                       : carbody::ReductionMethod::FreeInterface;
+      reduce.formats = carbody::parse_formats(reduce_formats);
+      return carbody::run_reduce(carbody::read_model(reduce_model_path, reduce_units), reduce);
+    }
     if (*coach_command) {
       if (*coach_size_option) coach.element_size = coach_size;
       coach.parameters_reference = coach_params;

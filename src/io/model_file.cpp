@@ -194,7 +194,7 @@ Model read_model_file(const std::string& path) {
   CARBODY_REQUIRE(root.IsMap(), path << ": the model file must be a YAML mapping (mesh:, materials:, ...)");
   reader.check_keys(root, "the model file",
                     {"mesh", "materials", "shells", "beams", "point_masses", "springs", "rigid_links",
-                     "boundary", "analysis", "title", "units"});
+                     "boundary", "analysis", "title", "units", "interface"});
   if (root["units"]) {
     CARBODY_REQUIRE(reader.text(root["units"], "units") == "SI", reader.where(root["units"]) << ": only units: SI is supported");
   }
@@ -400,6 +400,27 @@ Model read_model_file(const std::string& path) {
       CARBODY_REQUIRE(!support.nodes.empty(), reader.where(entry) << ": " << what << " needs a group or nodes");
       support.fixed = reader.dof_flags(reader.required(entry, "fix", what), what + ".fix");
       model.supports.push_back(support);
+    }
+    // Interface and output points of reduced bases (docs/mbs-export.md): point references, or
+    // {output: reference} for points that are exported but get no attachment/constraint modes.
+    if (const YAML::Node list = root["interface"]) {
+      CARBODY_REQUIRE(list.IsSequence(), reader.where(list) << ": interface must be a list of point references "
+                                                            << "(mass name, {node: id}, [x, y, z], {group: name}, {output: ...})");
+      for (const auto& item : list) {
+        InterfacePoint point;
+        YAML::Node target = item;
+        if (item.IsMap() && item["output"]) {
+          reader.check_keys(item, "interface entry", {"output"});
+          point.output_only = true;
+          target = item["output"];
+        }
+        const PointReference ref = reader.reference(target, "interface");
+        CARBODY_REQUIRE(ref.kind != PointReference::Kind::Ground, ref.where << ": ground cannot be an interface point");
+        point.description = describe(ref);
+        point.where = reader.where(item);
+        point.nodes = resolve_nodes(ref, model);
+        model.interface.push_back(point);
+      }
     }
   } catch (const YAML::Exception& error) {
     CARBODY_REQUIRE(false, path << ":" << error.mark.line + 1 << ": " << error.msg);

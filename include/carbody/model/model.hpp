@@ -85,6 +85,16 @@ struct Support {
   std::array<bool, 6> fixed{{false, false, false, false, false, false}};
 };
 
+/// One entry of the `interface:` key: nodes where a reduced modal basis (reduction/) connects to a
+/// multibody model (suspension seats, equipment mounts) or is only read out (comfort points). The
+/// reader resolves the point reference (point_reference.hpp) to node indices.
+struct InterfacePoint {
+  std::string description;  ///< the reference as written ("point mass 'E3'", "node 17", ...)
+  std::string where;        ///< "file:line" for messages
+  std::vector<int> nodes;   ///< node indices (a group gives several)
+  bool output_only = false; ///< exported with the modes, but no attachment or constraint modes
+};
+
 struct AnalysisSettings {
   double fmax_hz = 25.0;
   int max_modes = 300;
@@ -105,6 +115,7 @@ struct Model {
   std::vector<Spring> springs;
   std::vector<RigidLink> rigid_links;
   std::vector<Support> supports;
+  std::vector<InterfacePoint> interface;  ///< `interface:` key; empty when absent
   AnalysisSettings analysis;
 
   /// Index of the point mass named `name`, or -1.
