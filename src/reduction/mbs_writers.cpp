@@ -247,6 +247,8 @@ nlohmann::json body_json(const ReducedBody& body, const std::string& prefix) {
                  {"frequencies_on_springs", comparison_json(c.suspended)},
                  {"static_interface_flexibility",
                   {{"n_dofs", c.n_static_dofs},
+                   {"reference", c.static_reference},
+                   {"attachment_solver_vs_reference", c.static_iteration_agreement},
                    {"max_relative_error_diagonal", c.static_max_relative_error},
                    {"relative_error_frobenius", c.static_frobenius_relative_error}}}};
   j["notes"] = body.notes;

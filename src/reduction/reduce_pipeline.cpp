@@ -8,6 +8,7 @@
 #include <carbody/reduction/reduce_pipeline.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -321,9 +322,55 @@ ReductionOutcome reduce_model(const Model& input, const ReduceOptions& options, 
     }
   }
 
-  // Static interface flexibility, full (inertia relief) against reduced Ψ Λ⁻¹ Ψᵀ.
+  // Static interface deflection under unit interface loads: the reduced model (floating frame,
+  // q = Λ⁻¹ Vᵀ f, Vᵀ M R = 0 so the rigid inertia relief drops out) against the full FE static
+  // solution computed without any modes (static_reference_response: K⁻¹ f for a supported body,
+  // inertia relief with a six-DOF support at one node for a free body).
   if (loads.cols() > 0 && nf > 0) {
-    const Eigen::MatrixXd G_full = loads.transpose() * response.full;
+    Eigen::MatrixXd x_full;
+    if (rigid.cols() == 0) {
+      x_full = static_reference_response(K, M, loads, rigid, {});
+      checks.static_reference = "K x = f (supported body)";
+    } else if (rigid.cols() == 6 && fields.cols() == 6) {
+      std::vector<int> candidates;
+      for (const ExportedNode& node : interface_set.nodes()) candidates.push_back(node.node);
+      for (int p = 0; p < model.mesh.n_nodes(); ++p) candidates.push_back(p);
+      int support_node = -1;
+      std::vector<int> support;
+      for (int p : candidates) {
+        std::vector<int> equations;
+        for (int d = 0; d < kDofsPerNode; ++d) {
+          if (dofs.status(p, d) != DofStatus::Free) break;
+          equations.push_back(dofs.terms(p, d).first->equation);
+        }
+        if (equations.size() != 6u) continue;
+        Eigen::Matrix<double, 6, 6> rows;
+        for (int d = 0; d < 6; ++d) rows.row(d) = rigid.row(equations[static_cast<std::size_t>(d)]);
+        const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(rows);
+        if (svd.singularValues()(5) > 1e-6 * svd.singularValues()(0)) {
+          support_node = p;
+          support = equations;
+          break;
+        }
+      }
+      if (support_node >= 0) {
+        try {
+          x_full = static_reference_response(K, M, loads, rigid, support);
+          checks.static_reference = "inertia relief, six-DOF support at node " + std::to_string(model.mesh.node_id(support_node));
+        } catch (const NumericalError&) {
+          x_full.resize(0, 0);  // the support does not make K positive definite: a mechanism
+        }
+      }
+    }
+    if (x_full.cols() == 0) {
+      x_full = response.full;
+      checks.static_reference = "deflated inertia-relief iteration (no six-DOF support node, or a mechanism)";
+    } else {
+      // The attachment modes' own solver against the modes-free reference.
+      const Eigen::MatrixXd difference = loads.transpose() * (response.full - x_full);
+      checks.static_iteration_agreement = max_abs(difference) / std::max(max_abs(loads.transpose() * x_full), 1e-300);
+    }
+    const Eigen::MatrixXd G_full = loads.transpose() * x_full;
     const Eigen::MatrixXd projected = loads.transpose() * flexible.vectors;
     const Eigen::MatrixXd G_reduced = projected * flexible.omega2.cwiseInverse().asDiagonal() * projected.transpose();
     const double largest = G_full.diagonal().cwiseAbs().maxCoeff();
@@ -389,6 +436,8 @@ void print_reduction_report(std::ostream& out, const ReductionOutcome& outcome) 
   if (c.n_static_dofs > 0) {
     std::snprintf(line, sizeof line, "    static interface flexibility (unit loads, %d DOFs): max error %.2e (diagonal), %.2e (Frobenius)\n",
                   c.n_static_dofs, c.static_max_relative_error, c.static_frobenius_relative_error);
+    out << line << "      reference: full FE static solution, " << c.static_reference << "\n";
+    std::snprintf(line, sizeof line, "      attachment-mode solver vs reference: %.2e\n", c.static_iteration_agreement);
     out << line;
   }
   for (const std::string& note : body.notes) out << "  note: " << note << "\n";

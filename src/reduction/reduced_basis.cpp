@@ -176,6 +176,40 @@ StaticResponse inertia_relief_response(const SparseMatrix& K, const SparseMatrix
   return response;
 }
 
+Eigen::MatrixXd static_reference_response(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& loads,
+                                          const Eigen::MatrixXd& rigid, const std::vector<int>& support) {
+  const int n = static_cast<int>(K.rows());
+  if (loads.cols() == 0) return Eigen::MatrixXd(n, 0);
+  if (rigid.cols() == 0) {
+    CholmodShiftInvert op(K, M);
+    op.set_shift(0.0);
+    return op.solve(loads);
+  }
+  CARBODY_ASSERT(static_cast<Eigen::Index>(support.size()) == rigid.cols());
+  const Eigen::MatrixXd b = loads - times(M, rigid) * (rigid.transpose() * loads);
+  std::vector<int> kept(static_cast<std::size_t>(n), 0);
+  for (int e : support) kept[static_cast<std::size_t>(e)] = -1;
+  int n_kept = 0;
+  for (int e = 0; e < n; ++e) {
+    if (kept[static_cast<std::size_t>(e)] == 0) kept[static_cast<std::size_t>(e)] = n_kept++;
+  }
+  const SparseMatrix K_cc = principal_submatrix(K, kept, n_kept);
+  const SparseMatrix M_cc = principal_submatrix(M, kept, n_kept);
+  Eigen::MatrixXd b_c(n_kept, b.cols());
+  for (int e = 0; e < n; ++e) {
+    if (kept[static_cast<std::size_t>(e)] >= 0) b_c.row(kept[static_cast<std::size_t>(e)]) = b.row(e);
+  }
+  CholmodShiftInvert op(K_cc, M_cc);
+  op.set_shift(0.0);  // throws NumericalError if the support does not restrain the rigid motion
+  const Eigen::MatrixXd x_c = op.solve(b_c);
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, b.cols());
+  for (int e = 0; e < n; ++e) {
+    if (kept[static_cast<std::size_t>(e)] >= 0) x.row(e) = x_c.row(kept[static_cast<std::size_t>(e)]);
+  }
+  project_out(M, rigid, x);
+  return x;
+}
+
 ReducedBasis free_interface_basis(const SparseMatrix& K, const SparseMatrix& M, const ModalResult& free_modes,
                                   const Eigen::MatrixXd& rigid, const Eigen::MatrixXd& residual_attachments,
                                   double rigid_threshold_omega2) {

@@ -466,6 +466,55 @@ TEST(Reduction, ConstraintModesGiveTheExactCantileverTipStiffness) {
   EXPECT_LT(f.body.checks.static_max_relative_error, 1e-8);
 }
 
+TEST(Reduction, InterfaceStaticDeflectionMatchesAnalyticInertiaRelief) {
+  // Free-free Euler–Bernoulli beam [0, L], unit vertical force F at x = 0, inertia relief: the
+  // rigid-body inertia load q(x) = −(F/L)(4 − 6x/L) balances F, and the bending moment is
+  // EI w''(x) = F x (1 − x/L)² (statics of the segment [0, x]; w''(0) = w''(L) = 0). Rigid-motion
+  // invariant quantities of the deflection (hand integration, β-functions):
+  //   w(L/2) − (w(0) + w(L))/2 = −∫ G(L/2, x) w'' dx = −5 F L³ / (384 EI),
+  //   w'(L) − w'(0) = ∫ w'' dx = F L² / (12 EI),   w(L) − w(0) − L w'(0) = ∫ (L − x) w'' dx = F L³ / (20 EI).
+  // In the FE the x–z bending rotation is RY = −w'. Hermite cubic elements with consistent loads
+  // are nodally exact for EB beams, so these hold to round-off for the full FE solution; the
+  // free-interface basis contains the static response (attachment modes), Craig–Bampton only nearly.
+  // The FE mass also has the section's rotary inertia ρI (the analytic inertia load neglects it): it
+  // changes the rigid pitch inertia by 12 r²/L² = 9e-6 and adds an antisymmetric correction to w'',
+  // invisible to the two symmetric kernels (mid-chord, slope) but not to the chord (tolerance 1e-5).
+  const double fmax = 0.999 * bending_hz(kFreeFree[2], kIy);
+  const Model model = beam_model("reduce_static", kLength, 40, "interface: [{group: start}, {group: end}, {output: {node: 21}}]\n", fmax);
+  const double EI = kE * kIy, L = kLength;
+  const double mid_analytic = -5.0 * L * L * L / (384.0 * EI);
+  const double slope_analytic = L * L / (12.0 * EI);
+  const double chord_analytic = L * L * L / (20.0 * EI);
+  for (ReductionMethod method : {ReductionMethod::FreeInterface, ReductionMethod::CraigBampton}) {
+    ReduceOptions options;
+    options.method = method;
+    const ReductionOutcome r = reduce_model(model, options, false);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const ReducedBody& body = r.body;
+    ASSERT_EQ(body.n_nodes(), 3);  // x = 0, x = L (interface), x = L/2 (output)
+    // Reduced static response to F_z at node 1: u = V Λ⁻¹ Vᵀ f (floating frame, Vᵀ M R = 0).
+    const Eigen::VectorXd f_modal = body.shapes.row(2).transpose();  // UZ of node 1 per mode
+    const Eigen::VectorXd u = body.shapes * body.omega2.cwiseInverse().asDiagonal() * f_modal;
+    const double w0 = u(2), wL = u(6 + 2), wm = u(12 + 2);
+    const double slope0 = -u(4), slopeL = -u(6 + 4);
+    const double tolerance = method == ReductionMethod::FreeInterface ? 1e-8 : 2e-2;
+    EXPECT_NEAR(wm - 0.5 * (w0 + wL), mid_analytic, tolerance * std::abs(mid_analytic)) << to_string(method);
+    EXPECT_NEAR(slopeL - slope0, slope_analytic, tolerance * slope_analytic) << to_string(method);
+    EXPECT_NEAR(wL - w0 - L * slope0, chord_analytic, std::max(tolerance, 1e-5) * chord_analytic) << to_string(method);
+    // The pipeline's own check uses the modes-free full FE solution (six-DOF support at a node).
+    EXPECT_NE(body.checks.static_reference.find("six-DOF support"), std::string::npos) << body.checks.static_reference;
+    if (method == ReductionMethod::FreeInterface) {
+      EXPECT_LT(body.checks.static_max_relative_error, 1e-8);
+      EXPECT_LT(body.checks.static_iteration_agreement, 1e-8);
+    } else {
+      EXPECT_GT(body.checks.static_max_relative_error, 1e-6) << "Craig-Bampton is not exact for inertia-relief statics";
+    }
+    std::cout << "[ reduction ] " << to_string(method) << " static end load: mid-chord " << (wm - 0.5 * (w0 + wL)) / mid_analytic - 1
+              << ", slope " << (slopeL - slope0) / slope_analytic - 1 << ", chord " << (wL - w0 - L * slope0) / chord_analytic - 1
+              << " (relative errors vs analytic); interface flexibility max error " << body.checks.static_max_relative_error << "\n";
+  }
+}
+
 TEST(Reduction, InvariantsMatchTheMassReportAndTheirDefinitions) {
   // (1) Beam + offset point mass, consistent mass: I1 = total mass, I2/I1 = CG and
   //     I7 − I1(|c|²I − ccᵀ) = inertia about the CG of the mass report; I3 = I4 = 0 for the

@@ -70,6 +70,19 @@ StaticResponse inertia_relief_response(const SparseMatrix& K, const SparseMatrix
                                        const Eigen::MatrixXd& rigid, const Eigen::MatrixXd& kept,
                                        const Eigen::VectorXd& kept_omega2, double shift);
 
+/// Full FE static response to `loads`, computed WITHOUT the modes (the reference for the static
+/// check of a reduced basis, independent of inertia_relief_response):
+///  - `rigid` empty (supported body, K positive definite): x = K⁻¹ f (CHOLMOD at σ = 0);
+///  - free body: inertia relief with a statically determinate support (MSC Nastran SUPORT practice;
+///    Nastran Linear Static Analysis User's Guide, "Inertia relief"): b = f − M R Rᵀ f is
+///    self-equilibrated (Rᵀ b = 0); the equations `support` (the six DOFs of one node, which determine
+///    the rigid motion) are fixed, K_cc x_c = b_c is solved by CHOLMOD (the support reactions vanish
+///    because b is equilibrated), and x is M-projected off R: the unique solution of K x = b with
+///    Rᵀ M x = 0. Requires `support` to restrain exactly the motions spanned by R (six DOFs for a
+///    free body without mechanisms). Columns of the result: one per load case [m/N, rad/N, ...].
+Eigen::MatrixXd static_reference_response(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& loads,
+                                          const Eigen::MatrixXd& rigid, const std::vector<int>& support);
+
 enum class ReductionMethod { FreeInterface, CraigBampton };
 const char* to_string(ReductionMethod method);
 

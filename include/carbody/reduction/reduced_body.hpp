@@ -36,7 +36,10 @@ struct ReductionChecks {
   FrequencyComparison free;           ///< interface free
   FrequencyComparison suspended;      ///< interface on the model's grounded springs (if any)
   /// Interface flexibility under unit interface loads (inertia relief for a free body): reduced
-  /// against full FE, over the interface DOFs whose full diagonal is nonzero.
+  /// against the full FE static solution (static_reference_response, computed without modes),
+  /// over the interface DOFs whose full diagonal is nonzero.
+  std::string static_reference;              ///< how the full static solution was computed
+  double static_iteration_agreement = 0.0;   ///< max |G_iteration − G_reference| / max |G_reference|
   double static_max_relative_error = 0.0;    ///< max over DOFs of |G_red(i,i) − G(i,i)| / G(i,i)
   double static_frobenius_relative_error = 0.0;
   int n_static_dofs = 0;
