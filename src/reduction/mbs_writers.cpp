@@ -241,6 +241,7 @@ nlohmann::json body_json(const ReducedBody& body, const std::string& prefix) {
                  {"center_of_mass_error_m", c.cg_error},
                  {"inertia_relative_error", c.inertia_relative_error},
                  {"second_order_mass_relative_error", c.scalar_mass_relative_error},
+                 {"assembled_rigid_mass_relative_error", c.assembled_rigid_mass_error},
                  {"attachment_residual", c.attachment_residual},
                  {"attachment_iterations", c.attachment_iterations},
                  {"frequencies_interface_free", comparison_json(c.free)},

@@ -283,6 +283,13 @@ ReductionOutcome reduce_model(const Model& input, const ReduceOptions& options, 
   checks.cg_error = (inv.I2 / inv.I1 - body.rigid.center_of_mass).norm();
   checks.inertia_relative_error = max_abs(inv.I7 - inertia_origin) / max_abs(inertia_origin);
   checks.scalar_mass_relative_error = std::abs(inv.scalar_mass - body.rigid.mass) / body.rigid.mass;
+  if (fields.cols() == 6) {
+    // Independent of the element loop: the rigid-body mass as the quadratic form of the ASSEMBLED
+    // reduced M with the rigid fields about the origin, Rᵀ M̂ R (dependent DOFs through the DofMap).
+    const Eigen::MatrixXd R0 = rigid_body_fields(model.mesh, dofs, Vec3::Zero());
+    const Eigen::MatrixXd assembled = R0.transpose() * times(M, R0);
+    checks.assembled_rigid_mass_error = max_abs(assembled - inv.rigid_body_mass) / max_abs(inv.rigid_body_mass);
+  }
 
   Eigen::MatrixXd full_elastic;
   Eigen::VectorXd full_omega2;
@@ -417,6 +424,10 @@ void print_reduction_report(std::ostream& out, const ReductionOutcome& outcome) 
   std::snprintf(line, sizeof line, "    invariants vs mass report: mass %.2e, CG %.2e m, inertia %.2e; second-order mass %.2e\n",
                 c.mass_relative_error, c.cg_error, c.inertia_relative_error, c.scalar_mass_relative_error);
   out << line;
+  if (c.assembled_rigid_mass_error >= 0.0) {
+    std::snprintf(line, sizeof line, "    rigid-body mass of the invariants vs R'MR of the assembled M: %.2e\n", c.assembled_rigid_mass_error);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "    inertia-relief static solves: residual %.2e after %d iterations\n", c.attachment_residual,
                 c.attachment_iterations);
   out << line;

@@ -515,6 +515,69 @@ TEST(Reduction, InterfaceStaticDeflectionMatchesAnalyticInertiaRelief) {
   }
 }
 
+TEST(Reduction, UnderframeFreeInterfaceAndCraigBampton) {
+  // The bundled ladder-frame underframe (beams, an RBE3 mount, a 2 t equipment mass on a 6-DOF
+  // spring): interface = the four bogie pivots (secondary-suspension seats) and the equipment mass,
+  // output = the sole bar at mid-length. References: the full FE model (solve pipeline) for the
+  // frequencies, the modes-free full FE static solution for the interface flexibility, the element
+  // and assembled mass matrices for the invariants. Second model: the same underframe on vertical
+  // secondary springs at the pivots (1e5 N/m each, ~1 Hz bounce), which are detached from the body.
+  Model model = read_model(std::string(CARBODY_SOURCE_DIR) + "/meshes/examples/underframe/underframe.yaml");
+  ReduceOptions options;
+  options.interface_spec = "group:pivots,E3";
+  options.output_spec = "10.5:1.4:0";
+  const ReductionOutcome free = reduce_model(model, options, false);
+  ASSERT_TRUE(free.ok()) << free.message;
+  const ReductionChecks& c = free.body.checks;
+  EXPECT_EQ(free.body.n_residual, 30);  // 5 interface nodes × 6 DOFs
+  const std::vector<double> fe = fe_elastic_hz(model);
+  ASSERT_EQ(c.free.full_hz.size(), fe.size());
+  for (std::size_t i = 0; i < fe.size(); ++i) EXPECT_NEAR(c.free.full_hz(static_cast<Eigen::Index>(i)), fe[i], 1e-7 * fe[i]);
+  EXPECT_LT(c.free.max_relative_error, 0.005) << "issue 9: <= 0.5 % up to fmax";
+  EXPECT_LT(c.free.max_relative_error, 1e-7);  // the normal modes are exact eigenvectors
+  EXPECT_NE(c.static_reference.find("six-DOF support"), std::string::npos) << c.static_reference;
+  EXPECT_LT(c.static_frobenius_relative_error, 1e-6);
+  EXPECT_LT(c.static_max_relative_error, 1e-6);
+  EXPECT_LT(c.mass_relative_error, 1e-12);
+  EXPECT_LT(c.cg_error, 1e-12);
+  EXPECT_LT(c.inertia_relative_error, 1e-12);
+  EXPECT_LT(c.assembled_rigid_mass_error, 1e-12);  // through the RBE3-dependent mount DOFs
+  EXPECT_LT(c.mass_orthonormality, 1e-10);
+
+  options.method = ReductionMethod::CraigBampton;
+  const ReductionOutcome cb = reduce_model(model, options, false);
+  ASSERT_TRUE(cb.ok()) << cb.message;
+  const ReductionChecks& k = cb.body.checks;
+  EXPECT_EQ(cb.body.n_constraint, 30);
+  // Rayleigh–Ritz: the Craig–Bampton frequencies are upper bounds of the full ones.
+  for (Eigen::Index i = 0; i < k.free.full_hz.size(); ++i) EXPECT_GE(k.free.reduced_hz(i), k.free.full_hz(i) * (1 - 1e-9));
+  EXPECT_LT(k.static_frobenius_relative_error, 1e-3);
+  std::cout << "[ reduction ] underframe: free-interface max frequency error " << c.free.max_relative_error
+            << ", static " << c.static_max_relative_error << "; Craig-Bampton (fixed-interface band = fmax) max frequency error "
+            << k.free.max_relative_error << ", static " << k.static_max_relative_error << " (diagonal)\n";
+
+  // On the secondary springs.
+  for (const char* xy : {"3.2:-1.4:0", "3.2:1.4:0", "17.8:-1.4:0", "17.8:1.4:0"}) {
+    Spring spring;
+    spring.name = std::string("secondary ") + xy;
+    spring.node_a = resolve_nodes(parse_point_list(xy, "test").front(), model).front();
+    spring.stiffness << 5e4, 5e4, 1e5, 0, 0, 0;
+    model.springs.push_back(spring);
+  }
+  ReduceOptions suspended;
+  suspended.interface_spec = "E3";  // the pivots become interface nodes through their grounded springs
+  const ReductionOutcome on_springs = reduce_model(model, suspended, false);
+  ASSERT_TRUE(on_springs.ok()) << on_springs.message;
+  EXPECT_EQ(on_springs.detached_springs.size(), 4u);
+  EXPECT_EQ(on_springs.body.n_residual, 30);
+  const FrequencyComparison& s = on_springs.body.checks.suspended;
+  ASSERT_TRUE(s.computed);
+  ASSERT_GE(s.full_hz.size(), 30);
+  EXPECT_LT(s.max_relative_error, 0.005) << "issue 9: <= 0.5 % up to fmax, interface on the springs";
+  std::cout << "[ reduction ] underframe on secondary springs: " << s.full_hz.size() << " modes up to 25 Hz, max error "
+            << s.max_relative_error << "\n";
+}
+
 TEST(Reduction, InvariantsMatchTheMassReportAndTheirDefinitions) {
   // (1) Beam + offset point mass, consistent mass: I1 = total mass, I2/I1 = CG and
   //     I7 − I1(|c|²I − ccᵀ) = inertia about the CG of the mass report; I3 = I4 = 0 for the
@@ -541,6 +604,8 @@ TEST(Reduction, InvariantsMatchTheMassReportAndTheirDefinitions) {
   EXPECT_LT(max_abs(inv.I6 - Eigen::MatrixXd::Identity(inv.n_modes(), inv.n_modes())), 1e-10);
   EXPECT_LT(r.body.checks.mass_relative_error, 1e-12);
   EXPECT_LT(r.body.checks.inertia_relative_error, 1e-12);
+  EXPECT_GE(r.body.checks.assembled_rigid_mass_error, 0.0);  // computed (free-free)
+  EXPECT_LT(r.body.checks.assembled_rigid_mass_error, 1e-12) << "invariants vs R'MR of the assembled M";
   for (int a = 0; a < 3; ++a) EXPECT_LT(max_abs(inv.I5[a] + inv.I5[a].transpose()), 1e-12 * modal_scale);
   EXPECT_LT(max_abs(inv.I9[0][1] - inv.I9[1][0].transpose()), 1e-12);
 

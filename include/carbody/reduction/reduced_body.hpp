@@ -31,6 +31,10 @@ struct ReductionChecks {
   double cg_error = 0.0;              ///< |I2/I1 − c| [m]
   double inertia_relative_error = 0.0;///< max |I7 − J_O| / max |J_O|, J_O about the origin
   double scalar_mass_relative_error = 0.0;  ///< |Σ m_pq − m| / m (second-order invariants' mass)
+  /// max |Rᵀ M̂ R − Σₑ Rₑᵀ Mₑ Rₑ| / max |…|: the invariants' 6×6 rigid-body mass (I1, I2, I7) against the
+  /// quadratic form of the assembled reduced mass matrix with the rigid fields about the origin
+  /// (free-free models; −1 when not computed).
+  double assembled_rigid_mass_error = -1.0;
   double attachment_residual = 0.0;   ///< max ‖K x − b‖ / ‖b‖ of the inertia-relief static solves
   int attachment_iterations = 0;
   FrequencyComparison free;           ///< interface free
