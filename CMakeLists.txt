@@ -126,6 +126,11 @@ target_link_libraries(carbody_pipeline PUBLIC carbody_io carbody_solver carbody_
 add_executable(carbody src/app/main.cpp)
 target_link_libraries(carbody PRIVATE carbody_pipeline carbody_mesh_gen CLI11::CLI11 carbody_warnings)
 
+# --- solver benchmark (tools/bench, driven by run_ladder.py): phases + one reference factorisation;
+# a measuring tool, not a test --------------------------------------------------------------------
+add_executable(solver_bench tools/bench/solver_bench.cpp)
+target_link_libraries(solver_bench PRIVATE carbody_pipeline carbody_warnings)
+
 if(CARBODY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -32,6 +32,7 @@ carbody_add_gtest(test_solver LABEL unit
     unit/solver/test_cholmod_shift_invert.cpp
     unit/solver/test_sturm_count.cpp
     unit/solver/test_modal_solver.cpp
+    unit/solver/test_slicing.cpp
   LIBS carbody::solver)
 
 carbody_add_gtest(test_pipeline LABEL regression

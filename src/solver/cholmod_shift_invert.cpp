@@ -40,7 +40,19 @@ CholmodShiftInvert::CholmodShiftInvert(const SparseMatrix& K, const SparseMatrix
 
 CholmodShiftInvert::~CholmodShiftInvert() = default;
 
+void CholmodShiftInvert::release() {
+  m_factor.reset();
+  m_shifted = SparseMatrix();
+  m_analysed = false;
+  m_factorized = false;
+}
+
+double CholmodShiftInvert::factor_entries() const {
+  return factorized() ? m_factor->cholmod().lnz : 0.0;
+}
+
 void CholmodShiftInvert::set_shift(double sigma) {
+  m_factorized = false;
   // A(σ) = K − σM on the union pattern. Eigen's sparse difference keeps every structural entry of
   // both operands (no pruning of numerical zeros), so the pattern is the same for every σ and the
   // symbolic analysis below stays valid.
@@ -86,6 +98,9 @@ void CholmodShiftInvert::set_shift(double sigma) {
                "(negative stiffness, wrong sign of a spring, or sigma >= 0 on a free-free model)";
     throw NumericalError(message.str());
   }
+  m_factorized = true;
+  // The factor does not refer to A(σ) after factorize(): free the copy (nnz(K ∪ M) entries).
+  m_shifted = SparseMatrix();
 }
 
 void CholmodShiftInvert::perform_op(const double* x_in, double* y_out) const {

@@ -53,6 +53,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -156,10 +157,12 @@ Eigen::VectorXd start_vector(Index n, unsigned seed) {
 /// for exact eigenvectors P C = C P, P C is M-self-adjoint, keeps the other eigenpairs of C and
 /// maps span Φ to θ = 0 (ω² = ∞ after Spectra's back-transformation), so they are never selected
 /// again. The factor is the one already computed at σ: set_shift() only checks that σ is the same.
+/// Inverse: CholmodShiftInvert (σ < 0, SPD) or MumpsShiftInvert (interior shift, indefinite).
+template <typename Inverse>
 class DeflatedShiftInvert {
  public:
   using Scalar = double;
-  DeflatedShiftInvert(const CholmodShiftInvert& inverse, const SparseMatrix& M,
+  DeflatedShiftInvert(const Inverse& inverse, const SparseMatrix& M,
                       const Eigen::MatrixXd& locked, double sigma)
       : m_inverse(inverse), m_M(M), m_locked(locked), m_sigma(sigma), m_mass_times(M.rows()) {}
   Index rows() const { return m_inverse.rows(); }
@@ -182,7 +185,7 @@ class DeflatedShiftInvert {
   }
 
  private:
-  const CholmodShiftInvert& m_inverse;
+  const Inverse& m_inverse;
   const SparseMatrix& m_M;
   const Eigen::MatrixXd& m_locked;
   double m_sigma;
@@ -393,6 +396,389 @@ EigenPairs verified_pairs(const SparseMatrix& K, const SparseMatrix& M, const Ei
 
 enum class Verdict { Certified, Missing, Contradiction };
 
+// --- Spectrum slicing (modal_solver.hpp) -----------------------------------------------------------
+
+/// Modes certified per slice when ModalOptions::slice_modes = 0. The single-shift Lanczos costs
+/// ~ n·ncv² per restart with ncv ≈ 2.2 N (reorthogonalisation: 111 s of 113 s for 201 modes at 90k
+/// DOF); a slice of S modes costs ~ n·(2.5 S)² plus one factorisation, so S is a few dozen.
+constexpr Index kAutoSliceModes = 60;
+/// Slicing is used when the modes wanted exceed this many slices (one slice of up to 1.5 S is one
+/// shift, exactly the single-shift solver).
+constexpr double kSlicingThreshold = 1.5;
+
+Index slice_size_of(const ModalOptions& options) {
+  return options.slice_modes > 0 ? Index{options.slice_modes} : kAutoSliceModes;
+}
+
+/// Pairs of `pairs` with ω² > limit (ascending input, ascending output).
+EigenPairs pairs_above(const EigenPairs& pairs, double limit) {
+  Index first = 0;
+  while (first < pairs.size() && !(pairs.omega2[first] > limit)) ++first;
+  EigenPairs above;
+  above.omega2 = pairs.omega2.tail(pairs.size() - first);
+  above.modes = pairs.modes.rightCols(pairs.size() - first);
+  return above;
+}
+
+Index count_in(const EigenPairs& pairs, double lower, double upper) {
+  Index count = 0;
+  for (Index j = 0; j < pairs.size(); ++j)
+    if (pairs.omega2[j] > lower && pairs.omega2[j] < upper) ++count;
+  return count;
+}
+
+/// The band solved slice by slice (modal_solver.hpp, "Many modes"). Called after the Sturm count
+/// at fmax; `result` carries σ₀, ω²max and the count timings. Slice k:
+///  1. operator: CHOLMOD LLᵀ at σ₀ (k = 0) or the MUMPS LDLᵀ at its lower boundary b_k (computed
+///     at the end of slice k − 1, with the count ν(b_k));
+///  2. one Lanczos run for S + margin modes (all remaining ones if ≤ 1.5 S), with the found modes
+///     of the last two slice widths below deflated (closer modes below b_k would otherwise be
+///     re-found: |θ| = 1/|ω² − b_k| is largest on both sides of the shift); pairs at or below b_k
+///     are dropped (that region is already certified complete);
+///  3. upper boundary: fmax when the run reached beyond it, else the midpoint of the widest
+///     relative gap between found modes S/2 … S + margin/2 above b_k, at least `guard` modes below
+///     the highest one found (Lanczos converges roughly outward from the shift, so the last
+///     converged values may have unconverged neighbours);
+///  4. MUMPS LDLᵀ at the upper boundary: ν(upper) certifies the slice (modes found in the slice
+///     = ν(upper) − ν(b_k)) and is the next slice's operator;
+///  5. missing modes: the slice's own shift is refactorised (one factor alive at a time) and
+///     re-run with every found mode of the window deflated and a new start vector, up to
+///     max_attempts runs; then the upper factor is recomputed for the next slice.
+ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& options,
+                         const ProgressLog& log, int n_band, bool capped, Index wanted,
+                         std::string notes, ModalResult result) {
+  const Index n = K.rows();
+  const double sigma0 = result.shift_omega2;
+  const double omega2_max = result.sturm_shift_omega2;
+  const double scale = std::abs(sigma0);
+  const Index slice_size = slice_size_of(options);
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+  CholmodShiftInvert cholmod(K, M);
+  MumpsShiftInvert mumps(K, M);
+  EigenPairs found;
+  found.omega2.resize(0);
+  found.modes.resize(n, 0);
+  auto solves = [&] { return cholmod.n_solves() + mumps.n_solves(); };
+
+  // Factorises at a slice shift (CHOLMOD for the first slice, MUMPS with inertia otherwise),
+  // releasing the previous factor first.
+  auto factorize_at = [&](bool first, double shift, SturmCountResult& count, std::string& error,
+                          double& seconds) {
+    cholmod.release();
+    mumps.release();
+    const auto start = Clock::now();
+    bool ok = true;
+    if (first) {
+      try {
+        cholmod.set_shift(shift);
+      } catch (const NumericalError& failure) {
+        error = failure.what();
+        ok = false;
+      }
+    } else {
+      log("MUMPS LDL^T at ", frequency_hz(shift), " Hz (slice boundary, shift ", shift,
+          " rad^2/s^2)");
+      count = mumps.factorize(shift);
+      if (!count.ok) {
+        error = "MUMPS LDL^T of K - s M at the slice boundary s = " + std::to_string(shift) +
+                " rad^2/s^2 failed: " + count.message;
+        ok = false;
+      }
+    }
+    seconds = seconds_since(start);
+    result.timings.factorize += seconds;
+    return ok;
+  };
+
+  bool last_run_converged = true;
+  bool saw_non_finite = false;
+  // One Lanczos run with the current factor at `shift`; keeps the verified pairs above keep_above.
+  auto run_slice = [&](bool first, double shift, double keep_above, double deflate_above,
+                       Index nev, unsigned seed, ModalSlice& record) -> Index {
+    const EigenPairs deflation = pairs_above(found, deflate_above);
+    const Index available = n - deflation.size();
+    Index ncv = std::max(2 * nev + 1, nev + 20);
+    ncv = std::min(ncv, available - 1);
+    nev = std::min(nev, ncv - 2);
+    if (nev < 1) {
+      last_run_converged = false;
+      return 0;
+    }
+    record.n_requested = record.n_runs == 0 ? static_cast<int>(nev) : record.n_requested;
+    result.n_requested = static_cast<int>(nev);
+    log("slice ", result.slices.size() + 1, " run ", record.n_runs + 1, ": shift ", shift,
+        " rad^2/s^2, nev=", nev, ", ncv=", ncv, ", ", deflation.size(), " deflated");
+    Eigen::VectorXd start = start_vector(n, seed);
+    const long solves_before = solves();
+    LanczosRun run;
+    if (first) {
+      DeflatedShiftInvert<CholmodShiftInvert> op(cholmod, M, deflation.modes, shift);
+      op.project(start.data());
+      run = run_lanczos(op, M, nev, ncv, shift, start, options, log);
+    } else {
+      DeflatedShiftInvert<MumpsShiftInvert> op(mumps, M, deflation.modes, shift);
+      op.project(start.data());
+      run = run_lanczos(op, M, nev, ncv, shift, start, options, log);
+    }
+    ++record.n_runs;
+    record.n_solves += solves() - solves_before;
+    record.lanczos_seconds += run.lanczos_seconds;
+    result.timings.lanczos += run.lanczos_seconds;
+    last_run_converged = run.all_converged && run.error.empty();
+    saw_non_finite = saw_non_finite || run.non_finite;
+    Index n_rejected = 0;
+    const EigenPairs verified = verified_pairs(K, M, deflation, run.pairs, scale, n_rejected);
+    if (n_rejected > 0) last_run_converged = false;
+    const EigenPairs fresh = pairs_above(verified, keep_above);
+    log("  ", run.pairs.size(), " of ", nev, " converged in ", run.lanczos_seconds, " s, ",
+        fresh.size(), " new above the lower boundary", run.error.empty() ? "" : " - " + run.error);
+    found = merge_sorted(found, fresh, n);
+    return fresh.size();
+  };
+
+  auto fail = [&](ModalStatus status, const std::string& message) {
+    cholmod.release();
+    mumps.release();
+    result.status = status;
+    result.message = message + notes;
+    const Index kept = count_in(found, -kInfinity, std::nextafter(omega2_max, kInfinity));
+    result.omega2 = found.omega2.head(kept);
+    result.modes = found.modes.leftCols(kept);
+    mass_normalise(M, result.modes);
+    compute_modal_residuals(K, M, result);
+    log(to_string(status), ": ", result.message);
+    return result;
+  };
+
+  bool first = true;
+  double lower = sigma0;  // lower boundary of the current slice (σ₀ for the first)
+  int count_lower = 0;    // ν(lower): σ₀ lies below every eigenvalue (K − σ₀M SPD)
+  double width_max = 0.0;
+  ModalSlice record;
+  record.shift_omega2 = sigma0;
+  record.lower_omega2 = sigma0;
+  record.factorization = "cholmod_llt";
+  {
+    SturmCountResult unused;
+    std::string error;
+    log("factorising K - sigma M (n=", n, ", nnz=", K.nonZeros(), " + ", M.nonZeros(),
+        " lower), sigma=", sigma0, " rad^2/s^2; ", wanted, " modes in slices of ~", slice_size);
+    if (!factorize_at(true, sigma0, unused, error, record.factorize_seconds))
+      return fail(ModalStatus::FactorizationFailed, error);
+  }
+  for (int slice = 0;; ++slice) {
+    const double shift = record.shift_omega2;
+    const double keep_above = first ? -kInfinity : lower;
+    const double deflate_above = first ? -kInfinity : lower - 2.0 * width_max;
+    const Index remaining = (capped ? wanted : Index{n_band}) - count_lower;
+    const bool take_all = static_cast<double>(remaining) <= kSlicingThreshold * slice_size;
+    const Index target = take_all ? remaining : slice_size;
+    const Index margin = std::max(target / 4, Index{8});
+    const Index guard = std::max(margin / 2, Index{3});
+    auto seed = [&](int run) { return 20240u + 1000u * static_cast<unsigned>(slice) +
+                                      static_cast<unsigned>(run); };
+
+    // 2./3. Runs until the boundary can be placed: fmax reached, or enough modes above b_k.
+    double upper = omega2_max;
+    int count_upper = n_band;
+    bool at_fmax = false;
+    Index nev = target + margin;
+    for (;;) {
+      run_slice(first, shift, keep_above, deflate_above, nev, seed(record.n_runs), record);
+      const EigenPairs fresh = pairs_above(found, keep_above);
+      const Index F = fresh.size();
+      Index below_fmax = 0;
+      while (below_fmax < F && fresh.omega2[below_fmax] <= omega2_max) ++below_fmax;
+      if (F > below_fmax || below_fmax >= Index{n_band} - count_lower) {
+        at_fmax = true;
+        break;
+      }
+      // Widest relative gap a_j | a_{j+1} (j 1-based) with j in [target/2, min(target + margin/2,
+      // F − guard)]; a gap must exceed kClusterRelativeGap (one repeated eigenvalue otherwise).
+      const Index hi = std::min(target + margin / 2, F - guard);
+      // The last slice of a capped band should reach mode `wanted`: no early boundary there.
+      const Index lo = std::max(Index{1}, std::min(take_all ? target : target / 2, hi));
+      Index best = 0;
+      double best_gap = 0.0;
+      for (Index j = lo; j <= hi; ++j) {
+        const double a = fresh.omega2[j - 1], b = fresh.omega2[j];
+        const double gap = (b - a) / std::max({std::abs(a), std::abs(b), scale});
+        if (gap > best_gap) {
+          best_gap = gap;
+          best = j;
+        }
+      }
+      if (best > 0 && best_gap > kClusterRelativeGap) {
+        upper = 0.5 * (fresh.omega2[best - 1] + fresh.omega2[best]);
+        break;
+      }
+      if (record.n_runs >= options.max_attempts) {
+        std::ostringstream message;
+        message << "slice " << slice + 1 << " above " << frequency_hz(std::max(lower, 0.0))
+                << " Hz: only " << F << " modes converged above its lower boundary after "
+                << record.n_runs << " run(s), no boundary for the next slice.";
+        return fail(last_run_converged ? ModalStatus::SturmMismatch : ModalStatus::NotConverged,
+                    message.str());
+      }
+      nev = 2 * nev;  // too few modes converged above b_k: a larger subspace
+    }
+
+    // 4. Count at the upper boundary (and the next slice's operator).
+    double upper_factorize_seconds = 0.0;
+    if (!at_fmax) {
+      SturmCountResult count;
+      std::string error;
+      if (!factorize_at(false, upper, count, error, upper_factorize_seconds))
+        return fail(ModalStatus::FactorizationFailed, error);
+      count_upper = count.negative_pivots;
+      if (count.null_pivots > 0) {
+        notes += " The slice boundary at " + std::to_string(frequency_hz(upper)) +
+                 " Hz is numerically an eigenvalue (null pivots).";
+      }
+    }
+    const Index expected = count_upper - count_lower;
+    Index in_slice = count_in(found, keep_above, upper);
+    log("slice ", slice + 1, " (", frequency_hz(std::max(lower, 0.0)), ", ", frequency_hz(upper),
+        ") Hz: ", in_slice, " modes found, Sturm counts ", count_lower, " -> ", count_upper);
+
+    // 5. Missing modes: re-run with the slice's own factor.
+    bool upper_factor_lost = false;
+    while (in_slice < expected && record.n_runs < options.max_attempts) {
+      if (!at_fmax) {
+        SturmCountResult unused;
+        std::string error;
+        double seconds = 0.0;
+        if (!factorize_at(first, shift, unused, error, seconds))
+          return fail(ModalStatus::FactorizationFailed, error);
+        record.factorize_seconds += seconds;
+        upper_factor_lost = true;
+      }
+      const Index missing = expected - in_slice;
+      log("slice ", slice + 1, ": ", missing, " mode(s) missing, deflated re-run");
+      const Index retry_margin = margin << (record.n_runs - 1);
+      run_slice(first, shift, keep_above, deflate_above, missing + retry_margin,
+                seed(record.n_runs), record);
+      in_slice = count_in(found, keep_above, upper);
+    }
+    result.n_attempts = std::max(result.n_attempts, record.n_runs);
+    if (in_slice != expected) {
+      std::ostringstream message;
+      message << "Sturm mismatch in slice " << slice + 1 << " ("
+              << frequency_hz(std::max(lower, 0.0)) << ", " << frequency_hz(upper) << ") Hz: "
+              << in_slice << " modes found, Sturm counts " << count_lower << " and "
+              << count_upper << " give " << expected << ", after " << record.n_runs
+              << " run(s).";
+      if (!last_run_converged) message << " Spectra did not converge all requested modes.";
+      if (saw_non_finite) message << " Non-finite Ritz values: M may not be positive definite.";
+      const ModalStatus status = in_slice < expected && !last_run_converged
+                                     ? ModalStatus::NotConverged
+                                     : ModalStatus::SturmMismatch;
+      return fail(status, message.str());
+    }
+    record.upper_omega2 = upper;
+    record.sturm_lower = count_lower;
+    record.sturm_upper = count_upper;
+    record.n_modes = static_cast<int>(expected);
+    result.slices.push_back(record);
+    width_max = std::max(width_max, upper - std::max(lower, 0.0));
+    count_lower = count_upper;
+    lower = upper;
+    first = false;
+    if (at_fmax || (capped && count_lower >= wanted)) break;
+
+    record = ModalSlice{};
+    record.shift_omega2 = upper;
+    record.lower_omega2 = upper;
+    record.factorization = "mumps_ldlt";
+    record.factorize_seconds = upper_factorize_seconds;
+    if (upper_factor_lost) {
+      SturmCountResult count;
+      std::string error;
+      double seconds = 0.0;
+      if (!factorize_at(false, upper, count, error, seconds))
+        return fail(ModalStatus::FactorizationFailed, error);
+      record.factorize_seconds += seconds;
+      if (count.negative_pivots != count_upper) {
+        return fail(ModalStatus::FactorizationFailed,
+                    "MUMPS gave two different inertias at the same shift " +
+                        std::to_string(upper) + " rad^2/s^2.");
+      }
+    }
+  }
+  cholmod.release();
+  mumps.release();
+  result.n_operator_applications = static_cast<int>(solves());
+
+  // Certified: every mode below `lower` is in `found` (the slice counts add up to ν(lower)).
+  Index kept = count_lower;
+  result.sturm_count = n_band;
+  result.sturm_shift_omega2 = omega2_max;
+  std::ostringstream message;
+  if (capped) {
+    // As in the single-shift solver: back off below a repeated eigenvalue split by the cap, count
+    // at the midpoint between mode k and k + 1.
+    const Index k_max = options.max_modes;
+    Index k = k_max;
+    auto same_eigenvalue = [&](Index upper_index) {
+      const double a = found.omega2[upper_index - 1], b = found.omega2[upper_index];
+      return b - a <= kClusterRelativeGap * std::max({std::abs(a), std::abs(b), scale});
+    };
+    while (k >= 1 && same_eigenvalue(k)) --k;
+    if (k == 0) {
+      return fail(ModalStatus::SturmMismatch,
+                  "capped band: the lowest " + std::to_string(k_max + 1) +
+                      " modes are one repeated eigenvalue, no Sturm shift separates them.");
+    }
+    const double midpoint = 0.5 * (found.omega2[k - 1] + found.omega2[k]);
+    const auto start = Clock::now();
+    const SturmCountResult mid = sturm_count(K, M, midpoint);
+    result.timings.sturm += seconds_since(start);
+    log("Sturm count at ", frequency_hz(midpoint), " Hz (between modes ", k, " and ", k + 1,
+        "): ", mid.negative_pivots);
+    result.sturm_count = mid.negative_pivots;
+    result.sturm_shift_omega2 = midpoint;
+    result.capped = true;
+    if (!mid.ok || mid.negative_pivots != k) {
+      std::ostringstream failure;
+      failure << "Sturm mismatch: " << k << " modes found below " << frequency_hz(midpoint)
+              << " Hz, Sturm count " << mid.negative_pivots << " " << mid.message;
+      return fail(ModalStatus::SturmMismatch, failure.str());
+    }
+    if (k < k_max) {
+      notes += " max_modes = " + std::to_string(k_max) + " splits a repeated eigenvalue: " +
+               std::to_string(k) + " modes reported.";
+    }
+    kept = k;
+    message << "capped: " << kept << " lowest modes (of " << n_band << " below "
+            << options.fmax_hz << " Hz), certified by the Sturm count " << mid.negative_pivots
+            << " at " << frequency_hz(midpoint) << " Hz";
+  } else {
+    CARBODY_ASSERT(count_lower == n_band);
+    message << kept << " modes below " << options.fmax_hz << " Hz, certified by the Sturm count "
+            << n_band;
+  }
+  message << " (" << result.slices.size() << " slices, each certified by the Sturm counts at its"
+          << " boundaries).";
+  result.omega2 = found.omega2.head(kept);
+  result.modes = found.modes.leftCols(kept);
+  found = EigenPairs{};
+  mass_normalise(M, result.modes);
+  compute_modal_residuals(K, M, result);
+  result.status = ModalStatus::Converged;
+  if (result.max_residual > kResidualLimit || result.max_orthogonality_error > kResidualLimit) {
+    result.status = ModalStatus::NotConverged;
+    message << " But the eigenpairs fail the check: max relative residual " << result.max_residual
+            << ", max |Phi^T M Phi - I| " << result.max_orthogonality_error << " (limit "
+            << kResidualLimit << ").";
+  }
+  message << notes;
+  result.message = message.str();
+  log(to_string(result.status), ": ", result.message, " max residual ", result.max_residual,
+      ", orthogonality ", result.max_orthogonality_error);
+  return result;
+}
+
 }  // namespace
 
 ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
@@ -413,6 +799,9 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
              "positive definite for a free-free model)");
   CARBODY_REQUIRE(options.tolerance > 0.0 && options.tolerance < 1.0,
                   "solve_modal_band: tolerance = " << options.tolerance << " must be in (0, 1)");
+  CARBODY_REQUIRE(options.slice_modes >= 0,
+                  "solve_modal_band: slice_modes = " << options.slice_modes
+                                                     << " must be >= 0 (0 = automatic)");
   CARBODY_REQUIRE(options.max_iterations >= 1 && options.max_attempts >= 1,
                   "solve_modal_band: max_iterations = "
                       << options.max_iterations << " and max_attempts = " << options.max_attempts
@@ -484,6 +873,16 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   const bool capped = n_band > options.max_modes;
   const Index wanted = capped ? Index{options.max_modes} + 1 : Index{n_band};
   if (capped) log(n_band, " modes below fmax > max_modes = ", options.max_modes, ": capped band");
+
+  {
+    // Spectrum slicing for many modes, when the slices leave room in the space (n ≫ ncv).
+    const Index slice_size = slice_size_of(options);
+    const Index slice_ncv = 2 * (slice_size + std::max(slice_size / 4, Index{8})) + 1;
+    if (options.allow_slicing && static_cast<double>(wanted) > kSlicingThreshold * slice_size &&
+        n > 4 * slice_ncv + wanted) {
+      return solve_sliced(K, M, options, log, n_band, capped, wanted, notes, result);
+    }
+  }
 
   // --- 2./3./4. Eigensolve, certificate, retries ------------------------------------------------
   CholmodShiftInvert inverse(K, M);
@@ -569,6 +968,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
     return mid_count.negative_pivots > k ? Verdict::Missing : Verdict::Contradiction;
   };
 
+  bool used_dense = false;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     result.n_attempts = attempt;
     const Index n_locked = locked.size();
@@ -594,6 +994,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
       }
       result.timings.lanczos += seconds_since(start);
       accepted = std::move(dense);
+      used_dense = true;
       last_run_converged = true;
       verdict = certify(accepted);
       break;  // exact up to roundoff: a retry cannot change the outcome
@@ -628,7 +1029,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
         return finish_empty(ModalStatus::FactorizationFailed, run.error);
       }
     } else {
-      DeflatedShiftInvert deflated(inverse, M, locked.modes, sigma);
+      DeflatedShiftInvert<CholmodShiftInvert> deflated(inverse, M, locked.modes, sigma);
       Eigen::VectorXd start = start_base;
       deflated.project(start.data());
       run = run_lanczos(deflated, M, nev, ncv, sigma, start, options, log);
@@ -666,6 +1067,21 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   result.modes = accepted.modes.leftCols(kept);
   mass_normalise(M, result.modes);
   compute_modal_residuals(K, M, result);
+  if (!used_dense) {
+    ModalSlice slice;  // the whole band as one slice of the CHOLMOD factor at σ
+    slice.shift_omega2 = sigma;
+    slice.lower_omega2 = sigma;
+    slice.upper_omega2 = certified_shift;
+    slice.sturm_upper = certified_count;
+    slice.n_modes = static_cast<int>(kept);
+    slice.factorization = "cholmod_llt";
+    slice.n_runs = result.n_attempts;
+    slice.n_requested = result.n_requested;
+    slice.n_solves = inverse.n_solves();
+    slice.factorize_seconds = result.timings.factorize;
+    slice.lanczos_seconds = result.timings.lanczos;
+    result.slices.push_back(slice);
+  }
 
   std::ostringstream message;
   if (verdict == Verdict::Certified) {

@@ -1,4 +1,4 @@
-/// Sturm (inertia) count of K − sM with MUMPS 5.5 sequential (see sturm_count.hpp).
+/// Sturm (inertia) count and shift-invert solves with MUMPS 5.5 sequential (see sturm_count.hpp).
 ///
 /// Sylvester's law of inertia: for M SPD, the pencil (K, M) has as many eigenvalues ω² < s as the
 /// symmetric matrix A = K − sM has negative eigenvalues, and A = P L D Lᵀ Pᵀ (D block diagonal with
@@ -7,6 +7,12 @@
 /// Parlett, "The Symmetric Eigenvalue Problem", SIAM 1998, ch. 3 "Counting eigenvalues").
 /// MUMPS' symmetric scaling (A → S A S, S > 0 diagonal) and pivoting (A → Pᵀ A P) are congruences
 /// as well and preserve the inertia.
+/// Solves: the factor is kept after JOB = 4 and JOB = 3 solves with it (dense centralised
+/// right-hand sides, ICNTL(20) = ICNTL(21) = 0); the coordinate arrays are needed by MUMPS only up
+/// to the factorisation (no iterative refinement, ICNTL(10) = 0, nor error analysis, ICNTL(11) =
+/// 0), so they are freed right after it. Ordering reuse: after the first analysis MUMPS returns
+/// its symmetric permutation SYM_PERM; later factorisations pass it as PERM_IN (ICNTL(7) = 1) and
+/// skip METIS, whose cost grows like a large fraction of a factorisation at millions of DOF.
 #include <carbody/core/error.hpp>
 #include <carbody/solver/sturm_count.hpp>
 
@@ -15,9 +21,12 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace carbody {
+
+static_assert(std::is_same_v<MUMPS_INT, int>, "MumpsShiftInvert stores orderings as int");
 
 namespace {
 
@@ -27,7 +36,9 @@ constexpr MUMPS_INT kJobEnd = -2;
 constexpr MUMPS_INT kJobAnalyseFactorise = 4;
 constexpr MUMPS_INT kUseCommWorld = -987654;  // Fortran MPI_COMM_WORLD (fake in libmpiseq)
 constexpr MUMPS_INT kSymGeneral = 2;     // symmetric, possibly indefinite: LDLᵀ with pivoting
+constexpr MUMPS_INT kOrderingGiven = 1;  // ICNTL(7): PERM_IN
 constexpr MUMPS_INT kOrderingMetis = 5;  // ICNTL(7)
+constexpr MUMPS_INT kJobSolve = 3;
 constexpr MUMPS_INT kErrorWorkspaceTooSmall = -9;
 constexpr MUMPS_INT kErrorIntegerWorkspace = -8;
 constexpr MUMPS_INT kErrorRealWorkspace = -14;
@@ -92,22 +103,45 @@ bool is_workspace_error(MUMPS_INT code) {
 
 }  // namespace
 
-SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2) {
+struct MumpsShiftInvert::Instance {
+  DMUMPS_STRUC_C id{};
+};
+
+MumpsShiftInvert::MumpsShiftInvert(const SparseMatrix& K, const SparseMatrix& M) : m_K(K), m_M(M) {
   CARBODY_REQUIRE(K.rows() == K.cols() && M.rows() == M.cols() && K.rows() == M.rows(),
-                  "sturm_count: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
-                                     << "x" << M.cols() << ") must be square and of the same size");
+                  "MumpsShiftInvert: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
+                                          << "x" << M.cols()
+                                          << ") must be square and of the same size");
   CARBODY_REQUIRE(K.rows() <= std::numeric_limits<MUMPS_INT>::max() - 1,
-                  "sturm_count: " << K.rows() << " equations exceed MUMPS' 32-bit order");
+                  "MumpsShiftInvert: " << K.rows() << " equations exceed MUMPS' 32-bit order");
+}
+
+MumpsShiftInvert::~MumpsShiftInvert() { release(); }
+
+bool MumpsShiftInvert::factorized() const { return m_instance != nullptr; }
+
+void MumpsShiftInvert::release() {
+  if (!m_instance) return;
+  m_instance->id.job = kJobEnd;
+  dmumps_c(&m_instance->id);
+  m_instance.reset();
+  m_factor_entries = 0.0;
+}
+
+SturmCountResult MumpsShiftInvert::factorize(double shift_omega2) {
+  release();
+  m_shift = shift_omega2;
   SturmCountResult result;
-  if (K.rows() == 0) {
+  if (m_K.rows() == 0) {
     result.ok = true;
     result.negative_pivots = 0;
     return result;
   }
 
-  CoordinateMatrix A = shifted_lower_coordinates(K, M, shift_omega2);
+  CoordinateMatrix A = shifted_lower_coordinates(m_K, m_M, shift_omega2);
 
-  DMUMPS_STRUC_C id{};
+  auto instance = std::make_unique<Instance>();
+  DMUMPS_STRUC_C& id = instance->id;
   id.job = kJobInit;
   id.par = 1;  // the host takes part in the factorisation (the only process here)
   id.sym = kSymGeneral;
@@ -126,13 +160,19 @@ SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, doubl
   icntl(id, 2) = -1;
   icntl(id, 3) = -1;
   icntl(id, 4) = 0;
-  icntl(id, 7) = kOrderingMetis;
+  const bool reuse_ordering = static_cast<Eigen::Index>(m_ordering.size()) == m_K.rows();
+  if (reuse_ordering) {
+    icntl(id, 7) = kOrderingGiven;
+    id.perm_in = m_ordering.data();
+  } else {
+    icntl(id, 7) = kOrderingMetis;
+  }
   // Null-pivot detection: a pivot below the CNTL(3) threshold (MUMPS default, relative to ‖A‖) is
   // reported in INFOG(28) instead of being counted with a roundoff-decided sign. A null pivot means
   // the shift coincides (to roundoff) with an eigenvalue, so the count is ambiguous by that many.
   icntl(id, 24) = 1;
 
-  id.n = static_cast<MUMPS_INT>(K.rows());
+  id.n = static_cast<MUMPS_INT>(m_K.rows());
   id.nnz = static_cast<MUMPS_INT8>(A.values.size());
   id.irn = A.rows.data();
   id.jcn = A.cols.data();
@@ -148,6 +188,12 @@ SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, doubl
       break;
     icntl(id, 14) = (icntl(id, 14) > 0 ? icntl(id, 14) : 20) * 2;
   }
+  // MUMPS keeps no pointer to the coordinate arrays beyond the factorisation (see above).
+  id.irn = nullptr;
+  id.jcn = nullptr;
+  id.a = nullptr;
+  id.perm_in = nullptr;
+  A = CoordinateMatrix{};
 
   if (infog(id, 1) < 0) {
     std::ostringstream message;
@@ -156,20 +202,62 @@ SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, doubl
             << ", INFOG(2) = " << infog(id, 2)
             << " (-13: out of memory, -9/-8/-14/-15/-17/-20: workspace, see the MUMPS user guide)";
     result.message = message.str();
-  } else {
-    result.ok = true;
-    result.negative_pivots = infog(id, 12);
-    result.null_pivots = infog(id, 28);
-    if (infog(id, 1) > 0) {
-      std::ostringstream message;
-      message << "MUMPS warning INFOG(1) = " << infog(id, 1) << ", INFOG(2) = " << infog(id, 2);
-      result.message = message.str();
-    }
+    id.job = kJobEnd;
+    dmumps_c(&id);
+    return result;
   }
-
-  id.job = kJobEnd;
-  dmumps_c(&id);
+  result.ok = true;
+  result.negative_pivots = infog(id, 12);
+  result.null_pivots = infog(id, 28);
+  if (infog(id, 1) > 0) {
+    std::ostringstream message;
+    message << "MUMPS warning INFOG(1) = " << infog(id, 1) << ", INFOG(2) = " << infog(id, 2);
+    result.message = message.str();
+  }
+  if (!reuse_ordering && id.sym_perm != nullptr)
+    m_ordering.assign(id.sym_perm, id.sym_perm + id.n);
+  // INFOG(29): entries in the factors, a negative value counts millions.
+  const MUMPS_INT entries = infog(id, 29);
+  m_factor_entries = entries >= 0 ? double(entries) : -1e6 * double(entries);
+  m_instance = std::move(instance);
   return result;
+}
+
+void MumpsShiftInvert::perform_op(const double* x_in, double* y_out) const {
+  const Eigen::Index n = rows();
+  const Eigen::Map<const Eigen::MatrixXd> x(x_in, n, 1);
+  Eigen::Map<Eigen::MatrixXd>(y_out, n, 1) = solve(x);
+}
+
+Eigen::MatrixXd MumpsShiftInvert::solve(const Eigen::MatrixXd& X) const {
+  CARBODY_REQUIRE(m_instance != nullptr, "MumpsShiftInvert::solve: no factor (call factorize)");
+  CARBODY_REQUIRE(X.rows() == rows(), "MumpsShiftInvert::solve: right-hand side has "
+                                          << X.rows() << " rows, the operator " << rows());
+  Eigen::MatrixXd Y = X;  // MUMPS overwrites the right-hand sides with the solution
+  if (X.cols() == 0) return Y;
+  DMUMPS_STRUC_C& id = m_instance->id;
+  id.nrhs = static_cast<MUMPS_INT>(X.cols());
+  id.lrhs = static_cast<MUMPS_INT>(X.rows());
+  id.rhs = Y.data();
+  id.job = kJobSolve;
+  dmumps_c(&id);
+  id.rhs = nullptr;
+  if (infog(id, 1) < 0) {
+    std::ostringstream message;
+    message << "MUMPS solve with the LDL^T of K - s M (s = " << m_shift
+            << " rad^2/s^2) failed: INFOG(1) = " << infog(id, 1) << ", INFOG(2) = " << infog(id, 2);
+    throw NumericalError(message.str());
+  }
+  m_n_solves += static_cast<long>(X.cols());
+  return Y;
+}
+
+SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2) {
+  CARBODY_REQUIRE(K.rows() == K.cols() && M.rows() == M.cols() && K.rows() == M.rows(),
+                  "sturm_count: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
+                                     << "x" << M.cols() << ") must be square and of the same size");
+  MumpsShiftInvert factor(K, M);
+  return factor.factorize(shift_omega2);  // the factor is freed with `factor`
 }
 
 }  // namespace carbody

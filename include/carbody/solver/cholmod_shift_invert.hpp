@@ -23,6 +23,12 @@ public:
   Eigen::Index cols() const { return m_K.cols(); }
   /// Factorises K − σM. Throws NumericalError if it is not positive definite.
   void set_shift(double sigma);
+  /// Frees the factor and the symbolic analysis (a later set_shift() starts over). Used before
+  /// the next slice's factorisation so that only one factor is alive at a time.
+  void release();
+  bool factorized() const { return m_factor != nullptr && m_factorized; }
+  /// Entries of L (CHOLMOD's lnz) of the current factor; 0 when not factorised.
+  double factor_entries() const;
   /// y = (K − σM)⁻¹ x (x_in, y_out: arrays of rows() entries).
   void perform_op(const double* x_in, double* y_out) const;
   /// Block solve Y = (K − σM)⁻¹ X.
@@ -35,6 +41,7 @@ private:
   SparseMatrix m_shifted;
   std::unique_ptr<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>> m_factor;
   bool m_analysed = false;
+  bool m_factorized = false;
   mutable long m_n_solves = 0;
 };
 

@@ -11,11 +11,27 @@
 /// When max_modes binds before fmax, the count is taken between the last reported mode and the next
 /// one (it still proves nothing below was missed) and `capped` is true.
 ///
+/// Many modes: spectrum slicing (Grimes, Lewis & Simon, SIAM J. Matrix Anal. Appl. 15 (1994)
+/// 228–272; Code_Aster CALC_MODES 'BANDE'; SLEPc spectrum slicing). When the count N exceeds
+/// ~1.5 slices (ModalOptions::slice_modes), the band is cut into slices (b_k, b_{k+1}], each solved by
+/// its own shift-invert Lanczos with a basis sized for the slice, not for N:
+///  - slice 1 uses the CHOLMOD LLᵀ at σ₀ < 0 as above;
+///  - every later slice uses σ_k = b_k, a boundary placed in a gap of the modes already found, and
+///    the MUMPS LDLᵀ of the indefinite K − b_k M (MumpsShiftInvert): one factorisation gives both
+///    its inertia ν(b_k) — the exact count below b_k — and the slice's operator;
+///  - slice k is certified when the modes found in (b_k, b_{k+1}) number ν(b_{k+1}) − ν(b_k); the
+///    last boundary is fmax (count N), so the slices together carry the same certificate;
+///  - modes found in the slices below are deflated, so repeated eigenvalues and modes at a boundary
+///    are found once; a slice with missing modes is re-run (own shift refactorised, found modes
+///    deflated, new start vector) up to max_attempts, then the result is SturmMismatch.
+/// One factor is alive at a time (each is freed before the next factorisation).
+///
 /// Inputs: K, M in the reduced (free-DOF) space, LOWER triangle CSC, M positive definite.
 #include <carbody/core/types.hpp>
 
 #include <Eigen/Dense>
 #include <string>
+#include <vector>
 
 namespace carbody {
 
@@ -28,6 +44,11 @@ struct ModalOptions {
   int max_iterations = 1000;  ///< Spectra restarts
   int max_attempts = 3;       ///< subspace enlargements after a Sturm mismatch
   bool verbose = true;        ///< progress on stderr
+  /// Spectrum slicing (see above): used when allowed and the number of modes wanted exceeds
+  /// 1.5 × the slice size. false: always one shift (the single-slice solver).
+  bool allow_slicing = true;
+  /// Modes certified per slice; 0 = automatic (modal_solver.cpp, kAutoSliceModes).
+  int slice_modes = 0;
 };
 
 enum class ModalStatus {
@@ -41,7 +62,24 @@ const char* to_string(ModalStatus status);
 struct ModalTimings {
   double factorize = 0.0;  ///< CHOLMOD analyse + factorise [s]
   double lanczos = 0.0;    ///< Spectra iterations [s]
-  double sturm = 0.0;      ///< MUMPS inertia counts [s]
+  double sturm = 0.0;      ///< MUMPS inertia counts [s] (count-only; a slice boundary's
+                           ///< MUMPS factorisation is also its operator and goes to factorize)
+};
+
+/// One spectrum slice (lower, upper) and the Lanczos runs made for it.
+struct ModalSlice {
+  double shift_omega2 = 0.0;  ///< σ of the slice's shift-invert operator [rad²/s²]
+  double lower_omega2 = 0.0;  ///< lower boundary [rad²/s²] (= σ₀ < 0 for the first slice)
+  double upper_omega2 = 0.0;  ///< upper boundary: the next slice's shift, ω²max or capped midpoint
+  int sturm_lower = 0;        ///< ν(K − lower·M): eigenvalues below the lower boundary
+  int sturm_upper = 0;        ///< ν(K − upper·M)
+  int n_modes = 0;            ///< certified modes in the slice (= sturm_upper − sturm_lower)
+  std::string factorization;  ///< "cholmod_llt" (σ₀ < 0) or "mumps_ldlt" (interior shift)
+  int n_runs = 0;             ///< Lanczos runs with this slice's shift (1: no retry)
+  int n_requested = 0;        ///< wanted Ritz pairs (nev) of the slice's first run
+  long n_solves = 0;          ///< operator applications of those runs
+  double factorize_seconds = 0.0;  ///< factorisations at this slice's shift (incl. refactorisations)
+  double lanczos_seconds = 0.0;
 };
 
 struct ModalResult {
@@ -60,6 +98,10 @@ struct ModalResult {
   int n_attempts = 0;
   int n_operator_applications = 0;  ///< solves with the factor
   ModalTimings timings;
+  /// Slices of the band, ascending (one entry, CHOLMOD at σ₀, when not sliced; none on the dense
+  /// path or when no mode is below fmax).
+  std::vector<ModalSlice> slices;
+  int n_slices() const { return static_cast<int>(slices.size()); }
   int n_modes() const { return static_cast<int>(omega2.size()); }
 };
 

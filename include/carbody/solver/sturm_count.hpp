@@ -3,7 +3,21 @@
 /// negative pivots of the symmetric indefinite LDLᵀ of K − sM (Sylvester's law of inertia; M SPD).
 /// Backend: MUMPS 5.5 sequential, SYM = 2 (general symmetric), INFOG(12) = number of negative pivots.
 /// Cost: about one sparse factorisation.
+///
+/// The same factorisation is also a shift-invert operator y = (K − sM)⁻¹ x for an interior shift,
+/// where K − sM is indefinite and CHOLMOD's LLᵀ does not exist: MumpsShiftInvert keeps the factor
+/// for solves, so a spectrum slice that starts at s gets its count and its operator from one
+/// factorisation (modal_solver.hpp).
+/// Why MUMPS and not CHOLMOD's LDLᵀ for indefinite shifts: CHOLMOD's supernodal factorisation is
+/// LLᵀ only, and its simplicial LDLᵀ has no pivoting (unstable for indefinite K − sM) and no
+/// BLAS-3: 9.2 s against 4.3 s for MUMPS on an 82k-DOF shell box (solver_bench, this machine).
+/// Both classes live in this file because they are one MUMPS factorisation with two uses.
 #include <carbody/core/types.hpp>
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace carbody {
 
@@ -12,6 +26,50 @@ struct SturmCountResult {
   int negative_pivots = -1; ///< eigenvalues below the shift
   int null_pivots = 0;      ///< (near-)zero pivots detected: the shift is (close to) an eigenvalue
   std::string message;      ///< MUMPS error (INFOG(1), INFOG(2)) when !ok
+};
+
+/// MUMPS LDLᵀ (with pivoting) of A = K − sM, kept for solves y = A⁻¹ x. Operator concept as
+/// CholmodShiftInvert (rows(), perform_op(), block solve()). K, M: lower triangles, kept by
+/// reference. The METIS ordering of the first factorisation is reused for later shifts (the
+/// pattern of K − sM does not depend on s), so only the first one pays for the ordering.
+class MumpsShiftInvert {
+public:
+  using Scalar = double;
+  MumpsShiftInvert(const SparseMatrix& K, const SparseMatrix& M);
+  MumpsShiftInvert(SparseMatrix&& K, const SparseMatrix& M) = delete;
+  MumpsShiftInvert(const SparseMatrix& K, SparseMatrix&& M) = delete;
+  MumpsShiftInvert(SparseMatrix&& K, SparseMatrix&& M) = delete;
+  MumpsShiftInvert(const MumpsShiftInvert&) = delete;
+  MumpsShiftInvert& operator=(const MumpsShiftInvert&) = delete;
+  ~MumpsShiftInvert();
+
+  /// Factorises K − s M (releasing a previous factor first) and returns its inertia. On failure
+  /// `ok` is false, the message names INFOG(1), INFOG(2), and no factor is kept.
+  SturmCountResult factorize(double shift_omega2);
+  /// Frees the factor (the ordering is kept).
+  void release();
+  bool factorized() const;
+  double shift() const { return m_shift; }
+  Eigen::Index rows() const { return m_K.rows(); }
+  Eigen::Index cols() const { return m_K.cols(); }
+  /// y = (K − sM)⁻¹ x (x_in, y_out: arrays of rows() entries). Requires factorized().
+  void perform_op(const double* x_in, double* y_out) const;
+  /// Block solve Y = (K − sM)⁻¹ X (one MUMPS solve with X.cols() right-hand sides).
+  /// Throws NumericalError if MUMPS fails.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& X) const;
+  long n_solves() const { return m_n_solves; }
+  /// Entries of the current factor (INFOG(29)); 0 when not factorised.
+  double factor_entries() const { return m_factor_entries; }
+
+private:
+  struct Instance;  // the MUMPS structure, kept out of this header (dmumps_c.h)
+  const SparseMatrix& m_K;
+  const SparseMatrix& m_M;
+  std::unique_ptr<Instance> m_instance;
+  std::vector<int> m_ordering;  ///< SYM_PERM of the first analysis (1-based), reused as PERM_IN
+  double m_shift = 0.0;
+  double m_factor_entries = 0.0;
+  mutable long m_n_solves = 0;
 };
 
 /// Inertia of K − shift·M. K, M: lower triangles, same dimension.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <vector>
 
 #include "chain_matrices.hpp"
@@ -105,6 +106,58 @@ TEST(SturmCount, ShiftOnAnEigenvalueReportsANullPivot) {
   ASSERT_TRUE(count.ok) << count.message;
   EXPECT_EQ(count.negative_pivots, 1);
   EXPECT_EQ(count.null_pivots, 1);
+}
+
+TEST(MumpsShiftInvert, SolvesAnIndefiniteShiftLikeADenseSolve) {
+  // Consistent-mass rod at a shift between modes 20 and 21: K − sM indefinite, 20 negative pivots.
+  const int n = 150;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, 2e5);
+  const SparseMatrix M = test::consistent_rod_mass(n, 0.7);
+  const std::vector<double> omega2 = test::consistent_rod_omega2(n, 2e5, 0.7);
+  const double shift = 0.5 * (omega2[19] + omega2[20]);
+  const SparseMatrix K_full = K.selfadjointView<Eigen::Lower>();
+  const SparseMatrix M_full = M.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd A = Eigen::MatrixXd(K_full) - shift * Eigen::MatrixXd(M_full);
+  MumpsShiftInvert factor(K, M);
+  EXPECT_FALSE(factor.factorized());
+  const SturmCountResult count = factor.factorize(shift);
+  ASSERT_TRUE(count.ok) << count.message;
+  EXPECT_EQ(count.negative_pivots, 20);
+  EXPECT_TRUE(factor.factorized());
+  EXPECT_DOUBLE_EQ(factor.shift(), shift);
+  EXPECT_GT(factor.factor_entries(), 0.0);
+  Eigen::MatrixXd X(n, 3);
+  for (int c = 0; c < 3; ++c) X.col(c) = Eigen::VectorXd::LinSpaced(n, -1.0 + c, 2.0 * c);
+  const Eigen::MatrixXd Y = factor.solve(X);
+  const Eigen::MatrixXd reference = A.fullPivLu().solve(X);
+  EXPECT_LT((Y - reference).norm(), 1e-9 * reference.norm());
+  Eigen::VectorXd y(n);
+  factor.perform_op(X.col(1).data(), y.data());
+  EXPECT_LT((y - reference.col(1)).norm(), 1e-9 * reference.col(1).norm());
+  EXPECT_EQ(factor.n_solves(), 4);
+}
+
+TEST(MumpsShiftInvert, ReusedOrderingGivesTheSameCountsAndSolvesAtOtherShifts) {
+  const int n = 200;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, 1e6);
+  const SparseMatrix M = test::lumped_mass(n, 2.0);
+  const std::vector<double> omega2 = test::fixed_free_chain_omega2(n, 1e6, 2.0);
+  MumpsShiftInvert factor(K, M);
+  for (int below : {57, 3, 150, 0}) {  // the first factorisation computes the ordering
+    const double shift = below == 0 ? -1.0 : 0.5 * (omega2[below - 1] + omega2[below]);
+    const SturmCountResult count = factor.factorize(shift);
+    ASSERT_TRUE(count.ok) << count.message;
+    EXPECT_EQ(count.negative_pivots, below);
+    const Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
+    const Eigen::VectorXd y = factor.solve(x);
+    const Eigen::VectorXd residual =
+        K.selfadjointView<Eigen::Lower>() * y - shift * (M.selfadjointView<Eigen::Lower>() * y) - x;
+    EXPECT_LT(residual.norm(), 1e-8 * x.norm()) << "shift below mode " << below + 1;
+  }
+  factor.release();
+  EXPECT_FALSE(factor.factorized());
+  EXPECT_EQ(factor.factor_entries(), 0.0);
+  EXPECT_THROW(factor.solve(Eigen::MatrixXd::Ones(n, 1)), InputError);
 }
 
 TEST(SturmCount, EmptyProblemAndDimensionErrors) {

@@ -1,0 +1,147 @@
+#!/usr/bin/python3
+"""Benchmark ladder (issue 8): a closed steel shell box (24 x 3 x 3 m, 5 mm, free-free, meshed by
+Gmsh with quads at decreasing element size), all modes up to fmax with the Sturm certificate.
+
+For every size it runs build/solver_bench (tools/bench/solver_bench.cpp) under /usr/bin/time -v and
+records the phases (read, dofs, assemble, factorize, lanczos, sturm, post, output), the peak RSS, the
+node/DOF/mode counts, the slices, and one reference CHOLMOD factorisation of the same K - sigma M
+measured in the same process. With --single it also runs the single-shift solver (slicing off) for
+the before/after comparison. Writes a Markdown report (default validation/BENCHMARKS.md) with the
+machine it ran on, and the raw JSON lines next to it (BENCHMARKS.jsonl).
+
+usage: tools/bench/run_ladder.py [--sizes 0.2,0.1] [--fmax 16] [--single SIZES] [--out FILE]
+A benchmark, not a test: run it on an otherwise idle machine (check `uptime`).
+"""
+import argparse
+import json
+import os
+import platform
+import re
+import subprocess
+import tempfile
+import time
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+BENCH = os.path.join(ROOT, "build", "solver_bench")
+
+GEO = """// Closed box {length} x {width} x {width} m, shells on its six faces (tools/bench/run_ladder.py).
+SetFactory("OpenCASCADE");
+Box(1) = {{0, 0, 0, {length}, {width}, {width}}};
+s[] = Boundary{{ Volume{{1}}; }};
+Delete {{ Volume{{1}}; }}
+Physical Surface("box") = {{s[]}};
+Mesh.MeshSizeMax = {size};
+Mesh.MeshSizeMin = {size};
+Mesh.Algorithm = 8;
+Mesh.RecombineAll = 1;
+"""
+
+MODEL = """# Benchmark model (tools/bench/run_ladder.py): closed steel box, 5 mm shells, free-free.
+mesh: box.geo
+materials:
+  steel: {{E: 2.1e11, nu: 0.3, rho: 7850}}
+shells:
+  - {{group: box, material: steel, thickness: 0.005}}
+analysis:
+  fmax: {fmax}
+  max_modes: 2000
+  mass: consistent
+"""
+
+
+def machine():
+    cpu = "?"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    with open("/proc/meminfo") as f:
+        mem_kb = int(f.readline().split()[1])
+    return f"{cpu}, {os.cpu_count()} cores, {mem_kb / 2**20:.0f} GiB RAM, {platform.platform()}"
+
+
+def run_bench(model, single, out):
+    command = ["/usr/bin/time", "-v", BENCH, model, "--out", out] + (["--single"] if single else [])
+    start = time.time()
+    run = subprocess.run(command, capture_output=True, text=True)
+    wall = time.time() - start
+    if run.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)} failed ({run.returncode}):\n{run.stderr[-3000:]}")
+    match = re.search(r"Maximum resident set size \(kbytes\): (\d+)", run.stderr)
+    record = json.loads(run.stdout.strip().splitlines()[-1])
+    record["process_wall_s"] = wall
+    record["time_v_peak_rss_gb"] = int(match.group(1)) / 2**20 if match else float("nan")
+    record["load_before"] = os.getloadavg()[0]
+    return record
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sizes", default="0.2,0.1", help="element sizes [m]")
+    parser.add_argument("--fmax", type=float, default=16.0)
+    parser.add_argument("--single", default="", help="sizes also run with the single-shift solver")
+    parser.add_argument("--out", default=os.path.join(ROOT, "validation", "BENCHMARKS.md"))
+    args = parser.parse_args()
+    single_sizes = {float(s) for s in args.single.split(",") if s}
+    records = []
+    with tempfile.TemporaryDirectory() as work:
+        for size in [float(s) for s in args.sizes.split(",")]:
+            case = os.path.join(work, f"box_{size:g}")
+            os.makedirs(case)
+            with open(os.path.join(case, "box.geo"), "w") as f:
+                f.write(GEO.format(length=24.0, width=3.0, size=size))
+            model = os.path.join(case, "box.yaml")
+            with open(model, "w") as f:
+                f.write(MODEL.format(fmax=args.fmax))
+            for single in ([False, True] if size in single_sizes else [False]):
+                print(f"size {size:g} m, {'single shift' if single else 'default (sliced if many modes)'}, "
+                      f"load {os.getloadavg()[0]:.1f}", flush=True)
+                r = run_bench(model, single, os.path.join(case, "out_single" if single else "out"))
+                r["size_m"] = size
+                records.append(r)
+                print(f"  {r['nodes']} nodes, {r['dofs']} DOFs, {r['modes']} modes, {r['status']}, solve "
+                      f"{r['solve_s']:.1f} s, ref factorisation {r['ref_factorize_s']:.2f} s, "
+                      f"{len(r['slices'])} slice(s), peak {r['time_v_peak_rss_gb']:.2f} GB", flush=True)
+
+    phases = ["read_s", "dofs_s", "assemble_s", "factorize_s", "lanczos_s", "sturm_s", "post_s", "output_s"]
+    lines = [
+        "# Solver benchmarks (tools/bench/run_ladder.py)", "",
+        f"Machine: {machine()}. Run {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, command "
+        f"`tools/bench/run_ladder.py --sizes {args.sizes} --fmax {args.fmax:g}"
+        + (f" --single {args.single}" if args.single else "") + "`.",
+        "The machine is shared (other jobs were running: the 1-minute load average before each run is given); "
+        "timings are wall-clock seconds.", "",
+        f"Model: closed steel box 24 x 3 x 3 m, 5 mm shells (MITC4 quads, Gmsh size h), consistent mass, "
+        f"free-free, all modes up to {args.fmax:g} Hz with the Sturm certificate. Phases as in `carbody solve` "
+        "(solver_bench.cpp): factorize = every factorisation used as an operator (CHOLMOD at sigma0 < 0, MUMPS "
+        "LDL^T at each slice boundary, whose inertia is that boundary's count), sturm = count-only "
+        "factorisations (MUMPS at fmax). ref = one CHOLMOD LL^T factorisation of K - sigma0 M (numeric, "
+        "analysis reused) in the same process; solve/ref = (factorize + lanczos + sturm) / ref.", "",
+        "| h [m] | nodes | DOFs | modes | solver | slices | status | " + " | ".join(p[:-2] for p in phases)
+        + " | solve | ref | solve/ref | assemble % | peak RSS [GB] | load |",
+        "|" + "---|" * (len(phases) + 13),
+    ]
+    for r in records:
+        total = sum(r[p] for p in phases)
+        lines.append(
+            f"| {r['size_m']:g} | {r['nodes']} | {r['dofs']} | {r['modes']} | "
+            f"{'single shift' if r['single'] else 'default'} | {len(r['slices'])} | {r['status']} | "
+            + " | ".join(f"{r[p]:.2f}" for p in phases)
+            + f" | {r['solve_s']:.1f} | {r['ref_factorize_s']:.2f} | {r['solve_s'] / r['ref_factorize_s']:.1f} | "
+            f"{100 * r['assemble_s'] / total:.1f} | {r['time_v_peak_rss_gb']:.2f} | {r['load_before']:.1f} |")
+    lines += ["", "Slices of each run (lower-upper [Hz]: modes, Lanczos runs, factorisation s, Lanczos s):", ""]
+    for r in records:
+        parts = [f"{s['lower_hz']:.2f}-{s['upper_hz']:.2f}: {s['modes']}, {s['runs']}, {s['factorize_s']:.1f}, "
+                 f"{s['lanczos_s']:.1f}" for s in r["slices"]]
+        lines.append(f"- h = {r['size_m']:g} m, {'single shift' if r['single'] else 'default'}: " + "; ".join(parts))
+    with open(args.out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.splitext(args.out)[0] + ".jsonl", "w") as f:
+        for r in records:
+            f.write(json.dumps(r) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,182 @@
+/// solver_bench: one `carbody solve` measured phase by phase, next to one CHOLMOD factorisation of
+/// the same K − σ₀M (issue 8: "total solve wall ≤ 3× one factorisation, measured in the same run").
+///
+/// Not a test: a measuring tool, driven by tools/bench/run_ladder.py. The phases are those of the
+/// CLI (src/pipeline/solve_pipeline.cpp, run_solve): read (read_model + validate), dofs, assemble,
+/// factorize / lanczos / sturm (ModalResult::timings: all factorisations used as operators, the
+/// Lanczos runs, the count-only Sturm factorisations), post (rigid-mode check, participation,
+/// labels), output (modes.csv, summary.json, VTK mode files, as `carbody solve --out`). The mesh
+/// quality report of the CLI is skipped (not a solver phase).
+/// Reference: after the solve, K − σ₀M (σ₀ = −(2π shift_fraction fmax)², the solver's first shift)
+/// is analysed and factorised once more by CHOLMOD supernodal LLᵀ (METIS) and the wall time
+/// reported (`ref_analyse_s`, `ref_factorize_s`); peak RSS is read (getrusage) before that step.
+/// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR]
+///   --single: ModalOptions::allow_slicing = false (the single-shift solver, "before").
+/// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]).
+#include <carbody/assembly/assembler.hpp>
+#include <carbody/assembly/element_loop.hpp>
+#include <carbody/io/modal_output.hpp>
+#include <carbody/io/vtk_writer.hpp>
+#include <carbody/pipeline/solve_pipeline.hpp>
+#include <carbody/post/modal_quantities.hpp>
+#include <carbody/post/mode_labels.hpp>
+#include <carbody/solver/cholmod_shift_invert.hpp>
+#include <carbody/solver/modal_solver.hpp>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double peak_rss_gb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss in KiB
+}
+
+int usage() {
+  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR]\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace carbody;
+  if (argc < 2) return usage();
+  const std::string path = argv[1];
+  double fmax = -1.0;
+  bool single = false;
+  int slice_modes = 0;
+  std::string out_dir;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--fmax" && i + 1 < argc) fmax = std::atof(argv[++i]);
+    else if (arg == "--single") single = true;
+    else if (arg == "--slice-modes" && i + 1 < argc) slice_modes = std::atoi(argv[++i]);
+    else if (arg == "--out" && i + 1 < argc) out_dir = argv[++i];
+    else return usage();
+  }
+  try {
+    SolveOutcome outcome;
+    auto clock = Clock::now();
+    Model model = read_model(path);
+    if (fmax > 0.0) model.analysis.fmax_hz = fmax;
+    validate(model);
+    const double read_s = seconds_since(clock);
+
+    clock = Clock::now();
+    outcome.model_file = model.source;
+    outcome.fmax_hz = model.analysis.fmax_hz;
+    outcome.max_modes = model.analysis.max_modes;
+    outcome.mass_scheme = model.analysis.mass;
+    outcome.dofs = std::make_shared<const DofMap>(model, active_dofs(model));
+    const DofMap& dofs = *outcome.dofs;
+    outcome.n_nodes = model.mesh.n_nodes();
+    outcome.n_equations = dofs.n_equations();
+    const double dofs_s = seconds_since(clock);
+
+    clock = Clock::now();
+    AssembledSystem system = assemble(model, dofs, model.analysis.mass);
+    outcome.mass = mass_properties(system.rigid_body_mass);
+    const double assemble_s = seconds_since(clock);
+
+    ModalOptions options;
+    options.fmax_hz = model.analysis.fmax_hz;
+    options.max_modes = model.analysis.max_modes;
+    options.shift_fraction = model.analysis.shift_fraction;
+    options.allow_slicing = !single;
+    options.slice_modes = slice_modes;
+    options.verbose = true;
+    clock = Clock::now();
+    outcome.modal = solve_modal_band(system.K, system.M, options);
+    const double solve_s = seconds_since(clock);
+
+    clock = Clock::now();
+    const Eigen::MatrixXd rigid = rigid_body_fields(model.mesh, dofs, outcome.mass.center_of_mass);
+    outcome.rigid = check_rigid_modes(system.K, system.M, rigid, outcome.modal, model.mesh, dofs,
+                                      1e-3 * model.analysis.fmax_hz);
+    outcome.participation = participation(system.M, outcome.modal.modes, rigid);
+    outcome.labels = label_modes(model, dofs, outcome.modal);
+    outcome.status = outcome.modal.status == ModalStatus::Converged
+                         ? (outcome.rigid.ok ? "ok" : "rigid_mode_mismatch")
+                         : to_string(outcome.modal.status);
+    const double post_s = seconds_since(clock);
+
+    double output_s = 0.0;
+    if (!out_dir.empty()) {
+      clock = Clock::now();
+      std::filesystem::create_directories(out_dir);
+      write_modes_csv((std::filesystem::path(out_dir) / "modes.csv").string(), outcome);
+      write_mode_files(out_dir, model, outcome, nullptr);
+      write_summary_json((std::filesystem::path(out_dir) / "summary.json").string(), outcome);
+      output_s = seconds_since(clock);
+    }
+    const double rss_gb = peak_rss_gb();
+
+    // Reference: one CHOLMOD analyse + factorise of K − σ₀M, the modes freed first.
+    const int n_modes = outcome.modal.n_modes();
+    const ModalResult& modal = outcome.modal;
+    std::ostringstream slices;
+    for (std::size_t k = 0; k < modal.slices.size(); ++k) {
+      const ModalSlice& s = modal.slices[k];
+      slices << (k ? "," : "") << "{\"lower_hz\":"
+             << std::sqrt(std::max(s.lower_omega2, 0.0)) / (2 * kPi)
+             << ",\"upper_hz\":" << std::sqrt(std::max(s.upper_omega2, 0.0)) / (2 * kPi)
+             << ",\"modes\":" << s.n_modes << ",\"counts\":[" << s.sturm_lower << ","
+             << s.sturm_upper << "],\"factor\":\"" << s.factorization << "\",\"runs\":" << s.n_runs
+             << ",\"nev\":" << s.n_requested << ",\"solves\":" << s.n_solves
+             << ",\"factorize_s\":" << s.factorize_seconds << ",\"lanczos_s\":" << s.lanczos_seconds
+             << "}";
+    }
+    const double sigma0 = modal.shift_omega2;
+    const std::string status = outcome.status;
+    const std::string message = modal.message;
+    const ModalTimings timings = modal.timings;
+    const double max_residual = modal.max_residual;
+    const int sturm = modal.sturm_count;
+    const long nnz_k = system.K.nonZeros();
+    outcome = SolveOutcome{};
+    CholmodShiftInvert reference(system.K, system.M);
+    clock = Clock::now();
+    reference.set_shift(sigma0);  // analyse + factorise (first call)
+    const double ref_first_s = seconds_since(clock);
+    clock = Clock::now();
+    reference.set_shift(sigma0);  // factorise only (analysis reused)
+    const double ref_factorize_s = seconds_since(clock);
+    const double lnz = reference.factor_entries();
+    reference.release();
+
+    std::printf(
+        "{\"model\":\"%s\",\"single\":%s,\"nodes\":%d,\"dofs\":%d,\"nnz_K\":%ld,\"modes\":%d,"
+        "\"sturm\":%d,\"status\":\"%s\",\"max_residual\":%.3g,\"read_s\":%.3f,\"dofs_s\":%.3f,"
+        "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,"
+        "\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
+        "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,"
+        "\"slices\":[%s],\"message\":\"%s\"}\n",
+        path.c_str(), single ? "true" : "false", model.mesh.n_nodes(),
+        static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
+        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, solve_s,
+        post_s, output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, slices.str().c_str(),
+        message.c_str());
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "solver_bench: " << error.what() << "\n";
+    return 2;
+  }
+}
