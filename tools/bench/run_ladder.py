@@ -32,12 +32,12 @@ Delete {{ Volume{{1}}; }}
 Physical Surface("box") = {{s[]}};
 Mesh.MeshSizeMax = {size};
 Mesh.MeshSizeMin = {size};
-Mesh.Algorithm = 8;
+Mesh.Algorithm = 6;
 Mesh.RecombineAll = 1;
 """
 
 MODEL = """# Benchmark model (tools/bench/run_ladder.py): closed steel box, 5 mm shells, free-free.
-mesh: box.geo
+mesh: box.msh
 materials:
   steel: {{E: 2.1e11, nu: 0.3, rho: 7850}}
 shells:
@@ -91,6 +91,11 @@ def main():
             os.makedirs(case)
             with open(os.path.join(case, "box.geo"), "w") as f:
                 f.write(GEO.format(length=24.0, width=3.0, size=size))
+            # Meshed here (not in the model's read phase): gmsh -2, quads recombined.
+            mesh_start = time.time()
+            subprocess.run(["gmsh", "-2", os.path.join(case, "box.geo"), "-o", os.path.join(case, "box.msh"),
+                            "-v", "1"], check=True, capture_output=True)
+            print(f"size {size:g} m: meshed in {time.time() - mesh_start:.1f} s", flush=True)
             model = os.path.join(case, "box.yaml")
             with open(model, "w") as f:
                 f.write(MODEL.format(fmax=args.fmax))
@@ -117,7 +122,8 @@ def main():
         "(solver_bench.cpp): factorize = every factorisation used as an operator (CHOLMOD at sigma0 < 0, MUMPS "
         "LDL^T at each slice boundary, whose inertia is that boundary's count), sturm = count-only "
         "factorisations (MUMPS at fmax). ref = one CHOLMOD LL^T factorisation of K - sigma0 M (numeric, "
-        "analysis reused) in the same process; solve/ref = (factorize + lanczos + sturm) / ref.", "",
+        "analysis reused) in the same process; solve = wall time of the whole band solve (solve_modal_band: all "
+        "factorisations, Lanczos runs, counts, residual checks); solve/ref = solve / ref.", "",
         "| h [m] | nodes | DOFs | modes | solver | slices | status | " + " | ".join(p[:-2] for p in phases)
         + " | solve | ref | solve/ref | assemble % | peak RSS [GB] | load |",
         "|" + "---|" * (len(phases) + 13),

@@ -150,8 +150,9 @@ TEST(MumpsShiftInvert, ReusedOrderingGivesTheSameCountsAndSolvesAtOtherShifts) {
     EXPECT_EQ(count.negative_pivots, below);
     const Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
     const Eigen::VectorXd y = factor.solve(x);
-    const Eigen::VectorXd residual =
-        K.selfadjointView<Eigen::Lower>() * y - shift * (M.selfadjointView<Eigen::Lower>() * y) - x;
+    const Eigen::VectorXd K_y = K.selfadjointView<Eigen::Lower>() * y;
+    const Eigen::VectorXd M_y = M.selfadjointView<Eigen::Lower>() * y;
+    const Eigen::VectorXd residual = K_y - shift * M_y - x;
     EXPECT_LT(residual.norm(), 1e-8 * x.norm()) << "shift below mode " << below + 1;
   }
   factor.release();
