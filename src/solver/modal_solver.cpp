@@ -36,9 +36,16 @@
 ///     the cluster and the message says so.
 ///  5. Tiny problems, where the requested subspace would be (almost) the whole space, use a dense
 ///     generalized eigensolver instead (n ≤ kDenseMaxDofs); the same certificate applies.
-/// Limitations: one shift for the whole band, and a Lanczos basis of ~2N vectors of length n: at
-/// millions of DOF and hundreds of modes this needs spectrum slicing (PERFORMANCE.md), not done
-/// here.
+///  6. Many modes (N > 1.5 slices, ModalOptions::slice_modes): the single shift above needs a
+///     Lanczos basis of ~2N vectors whose full reorthogonalisation costs ~ n·(2N)² per restart (at
+///     90k DOF and 201 modes: 111 s of Lanczos against 1.6 s of factorisation). The band is then
+///     solved slice by slice (solve_sliced below): slice 1 on the CHOLMOD factor at σ₀, every later
+///     slice on the MUMPS LDLᵀ of K − b_k M at its lower boundary b_k, whose inertia is the count
+///     ν(b_k) that certifies the slice below it; each slice is certified by ν(b_{k+1}) − ν(b_k) and
+///     the last boundary is fmax (count N), so the certificate is the same as above.
+/// Limitations: Spectra's Lanczos is single-vector (one triangular solve per step, no block
+/// solves); each slice boundary costs one MUMPS factorisation, so the solve wall is ≳ (number of
+/// slices + 1) factorisations; the modes found are held in memory (n × N), as in the result.
 #include <carbody/core/error.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/modal_solver.hpp>
