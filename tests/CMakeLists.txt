@@ -33,6 +33,7 @@ carbody_add_gtest(test_solver LABEL unit
     unit/solver/test_sturm_count.cpp
     unit/solver/test_modal_solver.cpp
     unit/solver/test_slicing.cpp
+    unit/solver/test_block_krylov_schur.cpp
   LIBS carbody::solver)
 
 carbody_add_gtest(test_pipeline LABEL regression

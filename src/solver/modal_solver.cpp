@@ -47,6 +47,7 @@
 /// solves); each slice boundary costs one MUMPS factorisation, so the solve wall is ≳ (number of
 /// slices + 1) factorisations; the modes found are held in memory (n × N), as in the result.
 #include <carbody/core/error.hpp>
+#include <carbody/solver/block_krylov_schur.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/modal_solver.hpp>
 #include <carbody/solver/sturm_count.hpp>
@@ -519,7 +520,41 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     Eigen::VectorXd start = start_vector(n, seed);
     const long solves_before = solves();
     LanczosRun run;
-    if (first) {
+    if (options.block_size > 0) {
+      // Block Krylov–Schur (block_krylov_schur.hpp): p-vector block solves, wanted side above
+      // the shift (θ > 0 ⇔ ω² > σ): the modes below b_k are already certified.
+      BlockKrylovSchurOptions block;
+      block.block_size = options.block_size;
+      block.nev = nev;
+      block.ncv = std::max(2 * nev, nev + 2 * block.block_size) + block.block_size;
+      block.tolerance = options.tolerance;
+      block.max_restarts = options.max_iterations;
+      block.seed = seed;
+      block.side = SpectrumSide::Above;
+      if (block.ncv + block.block_size + deflation.size() > n) {
+        last_run_converged = false;
+        return 0;
+      }
+      const auto start_clock = Clock::now();
+      BlockKrylovSchurResult block_run;
+      try {
+        block_run = first ? block_krylov_schur(cholmod, M, deflation.modes, block)
+                          : block_krylov_schur(mumps, M, deflation.modes, block);
+      } catch (const std::exception& error) {
+        run.error = std::string("block Krylov-Schur failed: ") + error.what();
+      }
+      run.lanczos_seconds = seconds_since(start_clock);
+      run.all_converged = block_run.converged && !block_run.breakdown;
+      run.n_restarts = block_run.n_restarts;
+      const Index count = block_run.theta.size();
+      run.pairs.omega2.resize(count);
+      for (Index j = 0; j < count; ++j) run.pairs.omega2[j] = shift + 1.0 / block_run.theta[j];
+      run.pairs.modes = std::move(block_run.vectors);
+      run.pairs.modes.conservativeResize(n, count);
+      // θ descending on the Above side: ω² ascending already; keep finite pairs only.
+      for (Index j = 0; j < count; ++j)
+        if (!std::isfinite(run.pairs.omega2[j])) run.non_finite = true;
+    } else if (first) {
       DeflatedShiftInvert<CholmodShiftInvert> op(cholmod, M, deflation.modes, shift);
       op.project(start.data());
       run = run_lanczos(op, M, nev, ncv, shift, start, options, log);
@@ -806,6 +841,9 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
              "positive definite for a free-free model)");
   CARBODY_REQUIRE(options.tolerance > 0.0 && options.tolerance < 1.0,
                   "solve_modal_band: tolerance = " << options.tolerance << " must be in (0, 1)");
+  CARBODY_REQUIRE(options.block_size >= 0,
+                  "solve_modal_band: block_size = " << options.block_size
+                                                    << " must be >= 0 (0 = single-vector Lanczos)");
   CARBODY_REQUIRE(options.slice_modes >= 0,
                   "solve_modal_band: slice_modes = " << options.slice_modes
                                                      << " must be >= 0 (0 = automatic)");

@@ -5,11 +5,12 @@ Gmsh with quads at decreasing element size), all modes up to fmax with the Sturm
 For every size it runs build/solver_bench (tools/bench/solver_bench.cpp) under /usr/bin/time -v and
 records the phases (read, dofs, assemble, factorize, lanczos, sturm, post, output), the peak RSS, the
 node/DOF/mode counts, the slices, and one reference CHOLMOD factorisation of the same K - sigma M
-measured in the same process. With --single it also runs the single-shift solver (slicing off) for
-the before/after comparison. Writes a Markdown report (default validation/BENCHMARKS.md) with the
+measured in the same process. --extra adds runs of other solver variants (before/after comparison). Writes a Markdown report (default validation/BENCHMARKS.md) with the
 machine it ran on, and the raw JSON lines next to it (BENCHMARKS.jsonl).
 
-usage: tools/bench/run_ladder.py [--sizes 0.2,0.1] [--fmax 16] [--single SIZES] [--out FILE]
+usage: tools/bench/run_ladder.py [--sizes 0.3,0.15] [--fmax 16] [--extra 0.15:single] [--out FILE]
+Variants: default (ModalOptions defaults: sliced above 90 modes), single (slicing off: the
+single-shift solver, "before"), block8 / block16 (block Krylov-Schur in the slices).
 A benchmark, not a test: run it on an otherwise idle machine (check `uptime`).
 """
 import argparse
@@ -61,8 +62,11 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, {mem_kb / 2**20:.0f} GiB RAM, {platform.platform()}"
 
 
-def run_bench(model, single, out):
-    command = ["/usr/bin/time", "-v", BENCH, model, "--out", out] + (["--single"] if single else [])
+VARIANTS = {"default": [], "single": ["--single"], "block8": ["--block", "8"], "block16": ["--block", "16"]}
+
+
+def run_bench(model, variant, out):
+    command = ["/usr/bin/time", "-v", BENCH, model, "--out", out] + VARIANTS[variant]
     start = time.time()
     run = subprocess.run(command, capture_output=True, text=True)
     wall = time.time() - start
@@ -80,10 +84,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", default="0.2,0.1", help="element sizes [m]")
     parser.add_argument("--fmax", type=float, default=16.0)
-    parser.add_argument("--single", default="", help="sizes also run with the single-shift solver")
+    parser.add_argument("--extra", default="",
+                        help="extra runs SIZE:VARIANT,... with VARIANT single (slicing off), block8, block16")
     parser.add_argument("--out", default=os.path.join(ROOT, "validation", "BENCHMARKS.md"))
     args = parser.parse_args()
-    single_sizes = {float(s) for s in args.single.split(",") if s}
+    extra = {}
+    for item in [x for x in args.extra.split(",") if x]:
+        size, variant = item.split(":")
+        extra.setdefault(float(size), []).append(variant)
     records = []
     with tempfile.TemporaryDirectory() as work:
         for size in [float(s) for s in args.sizes.split(",")]:
@@ -99,11 +107,11 @@ def main():
             model = os.path.join(case, "box.yaml")
             with open(model, "w") as f:
                 f.write(MODEL.format(fmax=args.fmax))
-            for single in ([False, True] if size in single_sizes else [False]):
-                print(f"size {size:g} m, {'single shift' if single else 'default (sliced if many modes)'}, "
-                      f"load {os.getloadavg()[0]:.1f}", flush=True)
-                r = run_bench(model, single, os.path.join(case, "out_single" if single else "out"))
+            for variant in ["default"] + extra.get(size, []):
+                print(f"size {size:g} m, {variant}, load {os.getloadavg()[0]:.1f}", flush=True)
+                r = run_bench(model, variant, os.path.join(case, "out_" + variant))
                 r["size_m"] = size
+                r["variant"] = variant
                 records.append(r)
                 print(f"  {r['nodes']} nodes, {r['dofs']} DOFs, {r['modes']} modes, {r['status']}, solve "
                       f"{r['solve_s']:.1f} s, ref factorisation {r['ref_factorize_s']:.2f} s, "
@@ -114,7 +122,7 @@ def main():
         "# Solver benchmarks (tools/bench/run_ladder.py)", "",
         f"Machine: {machine()}. Run {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, command "
         f"`tools/bench/run_ladder.py --sizes {args.sizes} --fmax {args.fmax:g}"
-        + (f" --single {args.single}" if args.single else "") + "`.",
+        + (f" --extra {args.extra}" if args.extra else "") + "`.",
         "The machine is shared (other jobs were running: the 1-minute load average before each run is given); "
         "timings are wall-clock seconds.", "",
         f"Model: closed steel box 24 x 3 x 3 m, 5 mm shells (MITC4 quads, Gmsh size h), consistent mass, "
@@ -132,7 +140,7 @@ def main():
         total = sum(r[p] for p in phases)
         lines.append(
             f"| {r['size_m']:g} | {r['nodes']} | {r['dofs']} | {r['modes']} | "
-            f"{'single shift' if r['single'] else 'default'} | {len(r['slices'])} | {r['status']} | "
+            f"{r['variant']} | {len(r['slices'])} | {r['status']} | "
             + " | ".join(f"{r[p]:.2f}" for p in phases)
             + f" | {r['solve_s']:.1f} | {r['ref_factorize_s']:.2f} | {r['solve_s'] / r['ref_factorize_s']:.1f} | "
             f"{100 * r['assemble_s'] / total:.1f} | {r['time_v_peak_rss_gb']:.2f} | {r['load_before']:.1f} |")
@@ -140,7 +148,7 @@ def main():
     for r in records:
         parts = [f"{s['lower_hz']:.2f}-{s['upper_hz']:.2f}: {s['modes']}, {s['runs']}, {s['factorize_s']:.1f}, "
                  f"{s['lanczos_s']:.1f}" for s in r["slices"]]
-        lines.append(f"- h = {r['size_m']:g} m, {'single shift' if r['single'] else 'default'}: " + "; ".join(parts))
+        lines.append(f"- h = {r['size_m']:g} m, {r['variant']}: " + "; ".join(parts))
     with open(args.out, "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.splitext(args.out)[0] + ".jsonl", "w") as f:

@@ -10,8 +10,13 @@
 /// Reference: after the solve, K − σ₀M (σ₀ = −(2π shift_fraction fmax)², the solver's first shift)
 /// is analysed and factorised once more by CHOLMOD supernodal LLᵀ (METIS) and the wall time
 /// reported (`ref_analyse_s`, `ref_factorize_s`); peak RSS is read (getrusage) before that step.
-/// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR]
+/// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR] [--prims]
+///        [--block P]
+///   --block P: ModalOptions::block_size (0 = Spectra single-vector Lanczos in the slices).
 ///   --single: ModalOptions::allow_slicing = false (the single-shift solver, "before").
+///   --prims: instead of the solve, the cost of the primitives at σ₀ (CHOLMOD LLᵀ) and at the
+///            interior shift (2π·fmax/2)² (MUMPS LDLᵀ): factorisation, 20 single solves, one
+///            16-vector block solve.
 /// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]).
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/assembly/element_loop.hpp>
@@ -22,6 +27,7 @@
 #include <carbody/post/mode_labels.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/modal_solver.hpp>
+#include <carbody/solver/sturm_count.hpp>
 
 #include <sys/resource.h>
 
@@ -50,7 +56,7 @@ double peak_rss_gb() {
 }
 
 int usage() {
-  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR]\n";
+  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--out DIR] [--prims]\n";
   return 2;
 }
 
@@ -62,13 +68,17 @@ int main(int argc, char** argv) {
   const std::string path = argv[1];
   double fmax = -1.0;
   bool single = false;
+  bool prims = false;
   int slice_modes = 0;
+  int block_size = -1;  // -1: the ModalOptions default
   std::string out_dir;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--fmax" && i + 1 < argc) fmax = std::atof(argv[++i]);
     else if (arg == "--single") single = true;
+    else if (arg == "--prims") prims = true;
     else if (arg == "--slice-modes" && i + 1 < argc) slice_modes = std::atoi(argv[++i]);
+    else if (arg == "--block" && i + 1 < argc) block_size = std::atoi(argv[++i]);
     else if (arg == "--out" && i + 1 < argc) out_dir = argv[++i];
     else return usage();
   }
@@ -96,12 +106,45 @@ int main(int argc, char** argv) {
     outcome.mass = mass_properties(system.rigid_body_mass);
     const double assemble_s = seconds_since(clock);
 
+    if (prims) {
+      const double sigma0 = -std::pow(2.0 * kPi * model.analysis.shift_fraction * model.analysis.fmax_hz, 2);
+      const double interior = std::pow(2.0 * kPi * 0.5 * model.analysis.fmax_hz, 2);
+      const Eigen::Index n = system.K.rows();
+      const Eigen::MatrixXd X = Eigen::MatrixXd::Random(n, 16);
+      auto time_solves = [&](const auto& factor, const char* name, double factor_s) {
+        auto start = Clock::now();
+        Eigen::VectorXd y(n);
+        for (int i = 0; i < 20; ++i) factor.perform_op(X.col(i % 16).data(), y.data());
+        const double single_s = seconds_since(start) / 20;
+        start = Clock::now();
+        const Eigen::MatrixXd Y = factor.solve(X);
+        const double block_s = seconds_since(start);
+        std::printf("%s: factorise %.3f s, 1 solve %.4f s, 16-vector block solve %.4f s (%.4f s/vector)\n",
+                    name, factor_s, single_s, block_s, block_s / 16);
+      };
+      {
+        CholmodShiftInvert cholmod(system.K, system.M);
+        auto start = Clock::now();
+        cholmod.set_shift(sigma0);
+        time_solves(cholmod, "CHOLMOD LL^T at sigma0", seconds_since(start));
+      }
+      {
+        MumpsShiftInvert mumps(system.K, system.M);
+        auto start = Clock::now();
+        const SturmCountResult count = mumps.factorize(interior);
+        time_solves(mumps, "MUMPS LDL^T at (fmax/2)^2", seconds_since(start));
+        std::printf("  inertia %d, factor entries %.3g\n", count.negative_pivots, mumps.factor_entries());
+      }
+      return 0;
+    }
+
     ModalOptions options;
     options.fmax_hz = model.analysis.fmax_hz;
     options.max_modes = model.analysis.max_modes;
     options.shift_fraction = model.analysis.shift_fraction;
     options.allow_slicing = !single;
     options.slice_modes = slice_modes;
+    if (block_size >= 0) options.block_size = block_size;
     options.verbose = true;
     clock = Clock::now();
     outcome.modal = solve_modal_band(system.K, system.M, options);
@@ -166,12 +209,12 @@ int main(int argc, char** argv) {
         "{\"model\":\"%s\",\"single\":%s,\"nodes\":%d,\"dofs\":%d,\"nnz_K\":%ld,\"modes\":%d,"
         "\"sturm\":%d,\"status\":\"%s\",\"max_residual\":%.3g,\"read_s\":%.3f,\"dofs_s\":%.3f,"
         "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,"
-        "\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
+        "\"block\":%d,\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
         "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,"
         "\"slices\":[%s],\"message\":\"%s\"}\n",
         path.c_str(), single ? "true" : "false", model.mesh.n_nodes(),
         static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
-        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, solve_s,
+        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, options.block_size, solve_s,
         post_s, output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, slices.str().c_str(),
         message.c_str());
     return 0;

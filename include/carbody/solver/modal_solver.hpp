@@ -49,6 +49,10 @@ struct ModalOptions {
   bool allow_slicing = true;
   /// Modes certified per slice; 0 = automatic (modal_solver.cpp, kAutoSliceModes).
   int slice_modes = 0;
+  /// Eigensolver inside a slice: 0 = Spectra's single-vector shift-invert Lanczos (one triangular
+  /// solve per step); p > 0 = block Krylov–Schur (block_krylov_schur.hpp) with p-vector block
+  /// solves, which cost several times less per vector. Used by the sliced solver only.
+  int block_size = 0;
 };
 
 enum class ModalStatus {

@@ -17,8 +17,19 @@
 namespace carbody {
 namespace {
 
+/// Eigensolver inside the slices for the parameterised tests: 0 = Spectra single-vector Lanczos,
+/// p > 0 = block Krylov–Schur with p-vector blocks (ModalOptions::block_size).
+int g_block_size = 0;
+
+class SpectrumSlicing : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override { g_block_size = GetParam(); }
+  void TearDown() override { g_block_size = 0; }
+};
+
 ModalOptions sliced_options(double fmax_hz, int slice_modes) {
   ModalOptions options;
+  options.block_size = g_block_size;
   options.fmax_hz = fmax_hz;
   options.verbose = false;
   options.slice_modes = slice_modes;
@@ -104,7 +115,7 @@ std::vector<double> repeated(const std::vector<double>& single, int copies) {
   return values;
 }
 
-TEST(SpectrumSlicing, FreeFreeGridWith200ModesInSeveralSlicesMatchesTheClosedForm) {
+TEST_P(SpectrumSlicing, FreeFreeGridWith200ModesInSeveralSlicesMatchesTheClosedForm) {
   // 60 × 60 spring grid, free-free: one rigid mode and double eigenvalues (square symmetry).
   const int side = 60;
   const double k = 1e6, m = 1.0;
@@ -128,7 +139,7 @@ TEST(SpectrumSlicing, FreeFreeGridWith200ModesInSeveralSlicesMatchesTheClosedFor
   for (const ModalSlice& slice : result.slices) EXPECT_LE(slice.n_requested, 2 * 40);
 }
 
-TEST(SpectrumSlicing, FixedFreeChainWith160ModesAndTheirShapes) {
+TEST_P(SpectrumSlicing, FixedFreeChainWith160ModesAndTheirShapes) {
   const int n = 2000;
   const double k = 1e6, m = 2.0;
   const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
@@ -149,7 +160,7 @@ TEST(SpectrumSlicing, FixedFreeChainWith160ModesAndTheirShapes) {
   EXPECT_LT(mass_orthonormality_error(M, result.modes), 1e-8);
 }
 
-TEST(SpectrumSlicing, RandomGridPairsAgreeWithADenseReferenceSolve) {
+TEST_P(SpectrumSlicing, RandomGridPairsAgreeWithADenseReferenceSolve) {
   // Two identical copies of a 28 × 28 free-free grid with random springs and masses (no closed
   // form, every eigenvalue double, two rigid modes): ~170 modes below fmax. Reference: dense
   // symmetric eigensolve of M^-1/2 K M^-1/2 (M diagonal).
@@ -201,7 +212,7 @@ TEST(SpectrumSlicing, RandomGridPairsAgreeWithADenseReferenceSolve) {
   EXPECT_LT(mass_orthonormality_error(M, result.modes), 1e-8);
 }
 
-TEST(SpectrumSlicing, BoundariesFallBetweenRepeatedEigenvaluesNotInsideThem) {
+TEST_P(SpectrumSlicing, BoundariesFallBetweenRepeatedEigenvaluesNotInsideThem) {
   // Six fixed-free chains: every eigenvalue six-fold. With 9 modes per slice the natural
   // boundary (after mode 9) is inside the second cluster (modes 7–12): it must move to a gap.
   const int n = 150, copies = 6;
@@ -224,7 +235,7 @@ TEST(SpectrumSlicing, BoundariesFallBetweenRepeatedEigenvaluesNotInsideThem) {
   EXPECT_LT(mass_orthonormality_error(M, result.modes), 1e-8);
 }
 
-TEST(SpectrumSlicing, SixRigidModesStayInTheFirstSlice) {
+TEST_P(SpectrumSlicing, SixRigidModesStayInTheFirstSlice) {
   // Six free-free chains: six rigid modes (like a free car body) plus six-fold elastic modes.
   const int n = 200, copies = 6;
   const double k = 2e6, m = 1.5;
@@ -252,7 +263,7 @@ TEST(SpectrumSlicing, SixRigidModesStayInTheFirstSlice) {
   EXPECT_LT(mass_orthonormality_error(M, result.modes), 1e-8);
 }
 
-TEST(SpectrumSlicing, CappedBandWithSeveralSlicesCertifiesAtTheMidpoint) {
+TEST_P(SpectrumSlicing, CappedBandWithSeveralSlicesCertifiesAtTheMidpoint) {
   const int n = 1500;
   const double k = 1e6, m = 1.0;
   const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
@@ -275,7 +286,7 @@ TEST(SpectrumSlicing, CappedBandWithSeveralSlicesCertifiesAtTheMidpoint) {
   EXPECT_LT(result.max_residual, 1e-8);
 }
 
-TEST(SpectrumSlicing, CapInsideALaterClusterBacksOffToTheGapBelowIt) {
+TEST_P(SpectrumSlicing, CapInsideALaterClusterBacksOffToTheGapBelowIt) {
   // Five free chains: rigid modes 1–5, then five-fold clusters. max_modes = 48 falls inside the
   // cluster of modes 46–50 (the 10th distinct eigenvalue): 45 modes are reported.
   const int n = 100, copies = 5;
@@ -298,7 +309,7 @@ TEST(SpectrumSlicing, CapInsideALaterClusterBacksOffToTheGapBelowIt) {
   EXPECT_GE(result.n_slices(), 2);
 }
 
-TEST(SpectrumSlicing, SlicedAndSingleShiftSolvesAgree) {
+TEST_P(SpectrumSlicing, SlicedAndSingleShiftSolvesAgree) {
   // The same band with one shift (allow_slicing = false) and with many slices: same eigenvalues,
   // same shapes (up to sign), same certificate. Consistent mass: M not diagonal.
   const int n = 800;
@@ -325,7 +336,7 @@ TEST(SpectrumSlicing, SlicedAndSingleShiftSolvesAgree) {
   }
 }
 
-TEST(SpectrumSlicing, SelectedAutomaticallyForManyModesOnly) {
+TEST(SpectrumSlicingOptions, SelectedAutomaticallyForManyModesOnly) {
   // Default options (slice_modes = 0): 150 modes are sliced, 40 modes use the single shift.
   const int n = 3000;
   const double k = 1e6, m = 1.0;
@@ -347,11 +358,20 @@ TEST(SpectrumSlicing, SelectedAutomaticallyForManyModesOnly) {
   expect_matches(few, analytic, 40, 1e-9, 0.0);
 }
 
-TEST(SpectrumSlicing, SliceOptionIsValidated) {
+TEST(SpectrumSlicingOptions, SliceAndBlockOptionsAreValidated) {
   const SparseMatrix K = test::fixed_free_chain_stiffness(10, 1.0);
   const SparseMatrix M = test::lumped_mass(10, 1.0);
   EXPECT_THROW(solve_modal_band(K, M, sliced_options(1.0, -1)), InputError);
+  ModalOptions options = sliced_options(1.0, 0);
+  options.block_size = -2;
+  EXPECT_THROW(solve_modal_band(K, M, options), InputError);
 }
+
+INSTANTIATE_TEST_SUITE_P(LanczosKind, SpectrumSlicing, ::testing::Values(0, 8),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return info.param == 0 ? std::string("SingleVector")
+                                                  : "Block" + std::to_string(info.param);
+                         });
 
 }  // namespace
 }  // namespace carbody
