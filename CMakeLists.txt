@@ -114,9 +114,10 @@ add_library(carbody_ride
   src/ride/ride_model.cpp
   src/ride/ride_indices.cpp
   src/ride/time_domain.cpp
+  src/ride/reduced_body_file.cpp
 )
 add_library(carbody::ride ALIAS carbody_ride)
-target_link_libraries(carbody_ride PUBLIC carbody_dva carbody_core PRIVATE yaml-cpp carbody_warnings)
+target_link_libraries(carbody_ride PUBLIC carbody_dva carbody_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json carbody_warnings)
 
 # --- pipeline + CLI --------------------------------------------------------------------------------
 add_library(carbody_pipeline src/pipeline/solve_pipeline.cpp src/pipeline/fe_dva.cpp)

@@ -191,9 +191,10 @@ int run_ride(const RideOptions& options) {
   });
 
   if (!options.quiet) {
-    std::cout << "ride: " << vehicle.path << ", track " << vehicle.track.spectrum << ", " << model.n_bending
-              << " bending mode(s), f_1 = " << std::fixed << std::setprecision(2) << model.beam.frequency_hz(1)
-              << " Hz (bare beam), " << vehicle.equipment.size() << " equipment item(s)\n";
+    std::cout << "ride: " << vehicle.path << ", track " << vehicle.track.spectrum << ", car body "
+              << (vehicle.reduced_basis ? "reduced FE basis " + model.body_source : std::string("free-free beam")) << ", "
+              << model.n_bending << " flexible mode(s), f_1 = " << std::fixed << std::setprecision(2)
+              << model.first_flexible_hz << " Hz, " << vehicle.equipment.size() << " equipment item(s)\n";
     std::cout << "  speed_kmh  position   rms [m/s2]     Wz    n_mv(Wb, vertical)\n";
     for (const auto& point : sweep.points)
       std::cout << std::setw(11) << std::setprecision(1) << point.speed_kmh << "  " << std::left << std::setw(8)

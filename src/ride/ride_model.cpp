@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace carbody::ride {
@@ -89,25 +90,40 @@ RideVehicle read_ride_vehicle(const std::string& path) {
   CARBODY_REQUIRE(root.IsMap() && root["carbody"], path << ": a ride vehicle file needs a top-level 'carbody:'");
 
   const YAML::Node body = root["carbody"];
-  reader.check_keys(body, "carbody",
-                    {"length", "mass", "pitch_inertia", "bending_frequency_hz", "EI", "damping_ratio"});
-  vehicle.length = reader.positive(body, "length", "carbody");
-  vehicle.body_mass = reader.positive(body, "mass", "carbody");
-  vehicle.pitch_inertia = reader.has(body, "pitch_inertia")
-                              ? reader.positive(body, "pitch_inertia", "carbody")
-                              : vehicle.body_mass * vehicle.length * vehicle.length / 12.0;
-  const bool has_frequency = reader.has(body, "bending_frequency_hz");
-  CARBODY_REQUIRE(has_frequency != reader.has(body, "EI"),
-                  reader.where(body) << ": 'carbody' needs exactly one of bending_frequency_hz and EI");
-  if (has_frequency) {
-    vehicle.bending_stiffness = dva::FreeFreeBeam::from_bending_frequency(
-                                    vehicle.length, vehicle.body_mass,
-                                    reader.positive(body, "bending_frequency_hz", "carbody"))
-                                    .bending_stiffness();
+  if (reader.has(body, "reduced_basis")) {
+    // FE route: mass, inertia and flexibility come from the reduced body.
+    reader.check_keys(body, "carbody", {"length", "reduced_basis", "x_centre"});
+    vehicle.length = reader.positive(body, "length", "carbody");
+    const std::filesystem::path basis = std::filesystem::path(path).parent_path() / body["reduced_basis"].as<std::string>();
+    vehicle.reduced_basis = read_reduced_body_json(basis.string());
+    CARBODY_REQUIRE(vehicle.reduced_basis->floating_frame,
+                    reader.where(body["reduced_basis"]) << ": " << basis.string() << " has modes with rigid-body content "
+                        << "(raw Craig-Bampton); the ride model carries bounce and pitch itself: export a floating-frame "
+                        << "basis (carbody reduce --method free, or craig-bampton without --no-orthonormalize)");
+    vehicle.fe_x_centre = reader.has(body, "x_centre") ? reader.number(body, "x_centre", "carbody") : 0.0;
+    vehicle.body_mass = vehicle.reduced_basis->mass;
+    vehicle.pitch_inertia = vehicle.reduced_basis->inertia_about_center(1, 1);
   } else {
-    vehicle.bending_stiffness = reader.positive(body, "EI", "carbody");
+    reader.check_keys(body, "carbody",
+                      {"length", "mass", "pitch_inertia", "bending_frequency_hz", "EI", "damping_ratio"});
+    vehicle.length = reader.positive(body, "length", "carbody");
+    vehicle.body_mass = reader.positive(body, "mass", "carbody");
+    vehicle.pitch_inertia = reader.has(body, "pitch_inertia")
+                                ? reader.positive(body, "pitch_inertia", "carbody")
+                                : vehicle.body_mass * vehicle.length * vehicle.length / 12.0;
+    const bool has_frequency = reader.has(body, "bending_frequency_hz");
+    CARBODY_REQUIRE(has_frequency != reader.has(body, "EI"),
+                    reader.where(body) << ": 'carbody' needs exactly one of bending_frequency_hz and EI");
+    if (has_frequency) {
+      vehicle.bending_stiffness = dva::FreeFreeBeam::from_bending_frequency(
+                                      vehicle.length, vehicle.body_mass,
+                                      reader.positive(body, "bending_frequency_hz", "carbody"))
+                                      .bending_stiffness();
+    } else {
+      vehicle.bending_stiffness = reader.positive(body, "EI", "carbody");
+    }
+    vehicle.damping_ratio = reader.optional_nonnegative(body, "damping_ratio", "carbody", 0.02);
   }
-  vehicle.damping_ratio = reader.optional_nonnegative(body, "damping_ratio", "carbody", 0.02);
 
   if (const YAML::Node bogies = root["bogies"]) {
     reader.check_keys(bogies, "bogies", {"mass", "pitch_inertia", "half_distance", "half_wheelbase"});
@@ -174,20 +190,63 @@ Eigen::RowVectorXd RideModel::floor_row(double x) const {
   Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(system.M.rows());
   row(0) = 1.0;
   row(1) = x - 0.5 * length;
-  for (int i = 1; i <= n_bending; ++i) row(1 + i) = beam.bending_shape(i, x);
+  if (n_bending > 0) row.segment(2, n_bending) = flexible_shape(x).transpose();
   return row;
 }
 
 RideModel assemble_ride_model(const RideVehicle& vehicle, int n_bending) {
-  CARBODY_REQUIRE(n_bending >= 0 && n_bending <= 10, "ride: bending modes must be in 0..10, got " << n_bending);
   RideModel model;
   model.length = vehicle.length;
-  model.n_bending = n_bending;
-  model.beam = dva::FreeFreeBeam(vehicle.length, vehicle.body_mass, vehicle.bending_stiffness);
+  const double centre = 0.5 * vehicle.length;
+  // Body: rigid bounce and pitch about x = L/2, then the flexible coordinates. Rigid block about the
+  // reference point at L/2 with the CG at offset e: [[m, m e], [m e, J_cg + m e²]].
+  Eigen::Matrix2d rigid_mass;
+  Eigen::MatrixXd flexible_mass, flexible_stiffness, flexible_damping;
+  if (vehicle.reduced_basis) {
+    const ReducedBodyFile& basis = *vehicle.reduced_basis;
+    model.n_bending = basis.n_modes();
+    model.body_source = basis.path;
+    flexible_mass = basis.generalized_mass;
+    flexible_stiffness = basis.generalized_stiffness;
+    flexible_damping = basis.modal_damping;
+    for (const double f : basis.frequency_hz) {
+      if (f > 0.0) {
+        model.first_flexible_hz = model.first_flexible_hz > 0.0 ? std::min(model.first_flexible_hz, f) : f;
+      }
+    }
+    const double x_centre = vehicle.fe_x_centre, max_distance = 0.05 * vehicle.length;
+    model.flexible_shape = [basis, x_centre, centre, max_distance](double x) {
+      return vertical_shape_at(basis, x_centre + (x - centre), max_distance, "ride x = " + std::to_string(x) + " m");
+    };
+    const double e = basis.center_of_mass.x() - x_centre;
+    rigid_mass << basis.mass, basis.mass * e, basis.mass * e, vehicle.pitch_inertia + basis.mass * e * e;
+  } else {
+    CARBODY_REQUIRE(n_bending >= 0 && n_bending <= 10, "ride: bending modes must be in 0..10, got " << n_bending);
+    model.n_bending = n_bending;
+    model.beam = dva::FreeFreeBeam(vehicle.length, vehicle.body_mass, vehicle.bending_stiffness);
+    model.first_flexible_hz = model.beam.frequency_hz(1);
+    const dva::FreeFreeBeam beam = model.beam;
+    model.flexible_shape = [beam, n_bending](double x) {
+      Eigen::VectorXd values(n_bending);
+      for (int i = 1; i <= n_bending; ++i) values(i - 1) = beam.bending_shape(i, x);
+      return values;
+    };
+    // Eqs. 6–8: modal mass ρAL, stiffness EI β⁴ L, Kelvin–Voigt damping (Eq. 1).
+    flexible_mass = flexible_stiffness = flexible_damping = Eigen::MatrixXd::Zero(n_bending, n_bending);
+    for (int i = 1; i <= n_bending; ++i) {
+      const double omega = beam.omega(i);
+      const double zeta = vehicle.damping_ratio * omega / beam.omega(1);
+      flexible_mass(i - 1, i - 1) = beam.modal_mass();
+      flexible_stiffness(i - 1, i - 1) = beam.modal_stiffness(i);
+      flexible_damping(i - 1, i - 1) = 2.0 * zeta * omega * beam.modal_mass();
+    }
+    rigid_mass << vehicle.body_mass, 0.0, 0.0, vehicle.pitch_inertia;
+  }
+  const int n_flexible = model.n_bending;
 
   int n_elastic_items = 0;
   for (const auto& item : vehicle.equipment) n_elastic_items += item.rigid ? 0 : 1;
-  const int body_end = 2 + n_bending;
+  const int body_end = 2 + n_flexible;
   const int bogie_first = body_end;  // z_b1, φ_b1, z_b2, φ_b2
   const int n = body_end + 4 + n_elastic_items;
   LinearSystem& system = model.system;
@@ -197,21 +256,13 @@ RideModel assemble_ride_model(const RideVehicle& vehicle, int n_bending) {
   system.P = Eigen::MatrixXd::Zero(n, 4);
   system.R = Eigen::MatrixXd::Zero(n, 4);
   system.dof_names = {"body_bounce", "body_pitch"};
-  for (int i = 1; i <= n_bending; ++i) system.dof_names.push_back("bending" + std::to_string(i));
+  for (int i = 1; i <= n_flexible; ++i) system.dof_names.push_back((vehicle.reduced_basis ? "mode" : "bending") + std::to_string(i));
   for (const char* name : {"bogie1_bounce", "bogie1_pitch", "bogie2_bounce", "bogie2_pitch"}) system.dof_names.push_back(name);
+  system.M.topLeftCorner<2, 2>() = rigid_mass;
+  system.M.block(2, 2, n_flexible, n_flexible) = flexible_mass;
+  system.K.block(2, 2, n_flexible, n_flexible) = flexible_stiffness;
+  system.C.block(2, 2, n_flexible, n_flexible) = flexible_damping;
 
-  // Body (Eqs. 6–8): modal mass ρAL, stiffness EI β⁴ L, Kelvin–Voigt damping (Eq. 1).
-  system.M(0, 0) = vehicle.body_mass;
-  system.M(1, 1) = vehicle.pitch_inertia;
-  for (int i = 1; i <= n_bending; ++i) {
-    const double omega = model.beam.omega(i);
-    const double zeta = vehicle.damping_ratio * omega / model.beam.omega(1);
-    system.M(1 + i, 1 + i) = model.beam.modal_mass();
-    system.K(1 + i, 1 + i) = model.beam.modal_stiffness(i);
-    system.C(1 + i, 1 + i) = 2.0 * zeta * omega * model.beam.modal_mass();
-  }
-
-  const double centre = 0.5 * vehicle.length;
   const double half_wheelbase = vehicle.bogies.half_wheelbase;
   for (int bogie = 0; bogie < 2; ++bogie) {
     const int z_b = bogie_first + 2 * bogie;

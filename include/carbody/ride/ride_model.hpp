@@ -14,13 +14,24 @@
 /// J_c may differ from m_c L²/12, the body is then not uniform in pitch: an accepted approximation).
 /// Bending damping Kelvin–Voigt (Eq. 1): ζ_i = ζ_1 ω_i / ω_1.
 /// Assembled (Eq. 15): M p̈ + C ṗ + K p = P η̇ + R η, η = (η_1..η_4) the track under the wheelsets.
+/// FE route (`carbody: {reduced_basis: FILE.json, length: L, x_centre: X}`): the car body's
+/// flexible coordinates are the modes of a reduced FE body written by `carbody reduce`
+/// (reduced_body_file.hpp): generalised mass, stiffness and modal damping from the file, shape values
+/// uz at the exported node(s) nearest to each point (ride x ↔ FE x = X + (x − L/2)), rigid mass
+/// and pitch inertia about the CG from the file's rigid-body properties (the CG offset from L/2
+/// couples bounce and pitch exactly). The FE modes are M-orthogonal to the rigid motions, so the
+/// rigid and flexible blocks of the body mass stay uncoupled, as for the beam.
 /// Units SI. Limitations: vertical plane only, linear, wheel–rail contact rigid (no Hertz spring).
 #include <carbody/dva/beam_absorber_system.hpp>
 #include <carbody/dva/free_free_beam.hpp>
 
 #include <Eigen/Dense>
 
+#include <carbody/ride/reduced_body_file.hpp>
+
 #include <complex>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,10 +67,14 @@ struct RideVehicle {
   SuspensionInput secondary{0.43e6, 20.0e3};
   TrackInput track;
   std::vector<dva::Absorber> equipment;
+  /// FE route: the reduced body (body_mass, pitch_inertia, bending_stiffness are then unused).
+  std::optional<ReducedBodyFile> reduced_basis;
+  double fe_x_centre = 0.0;     ///< FE x of the car-body centre (ride x = L/2) [m]
 };
 
 /// Reads the vehicle file of issue 11 (carbody, equipment, bogies, primary, secondary, track).
-/// carbody: length, mass, pitch_inertia (optional), bending_frequency_hz or EI, damping_ratio.
+/// carbody: length, mass, pitch_inertia (optional), bending_frequency_hz or EI, damping_ratio;
+/// or (FE route) length, reduced_basis (path relative to the vehicle file), x_centre (default 0).
 /// equipment items as in dva/vehicle_file.hpp (suspension_frequency_hz | stiffness | rigid,
 /// damping_ratio | damping). Throws InputError("file:line: ...") on a missing or invalid key.
 RideVehicle read_ride_vehicle(const std::string& path);
@@ -71,17 +86,23 @@ struct LinearSystem {
   std::vector<std::string> dof_names;
 };
 
-/// The assembled vertical model with N bending modes, plus the geometry used for the inputs.
+/// The assembled vertical model with N flexible body coordinates (beam bending modes, or the modes
+/// of a reduced FE body), plus the geometry used for the inputs.
 struct RideModel {
   LinearSystem system;
   std::vector<double> wheelset_x;  ///< x of wheelsets 1..4 [m]
   double length = 0.0;
-  dva::FreeFreeBeam beam{1.0, 1.0, 1.0};
-  int n_bending = 0;
+  dva::FreeFreeBeam beam{1.0, 1.0, 1.0};  ///< analytic route only
+  int n_bending = 0;               ///< flexible body coordinates (beam or FE modes)
+  std::string body_source = "beam";  ///< "beam" or the reduced body's JSON path
+  double first_flexible_hz = 0.0;  ///< frequency of the first flexible body coordinate (free body)
+  /// Values of the flexible shapes at body x (beam: Y_i(x); FE: uz at the nearest exported nodes).
+  std::function<Eigen::VectorXd(double)> flexible_shape;
   /// Row vector o with w(x) = o · p (body floor displacement at x).
   Eigen::RowVectorXd floor_row(double x) const;
 };
 
+/// `n_bending` beam modes (analytic route; ignored by the FE route, which takes every mode of the file).
 RideModel assemble_ride_model(const RideVehicle& vehicle, int n_bending);
 
 /// H(ω) = (K − ω² M + iω C)⁻¹ (R + iω P): displacement of every coordinate per unit input [n × n_in].

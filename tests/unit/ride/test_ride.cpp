@@ -13,6 +13,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace {
 
@@ -235,4 +236,78 @@ TEST(RideStudy, SeedConclusionHeavyItemsAtTheCentreTunedBelowBendingLowerCentreW
     ++compared;
   }
   EXPECT_EQ(compared, 6);
+}
+
+TEST(RideFeRoute, ReducedBodyWithTheBeamModesReproducesTheBeamRoute) {
+  // A reduced body file written as `carbody reduce` writes it (docs/mbs-export.md), holding the
+  // free-free beam's own bending modes mass-normalised: φ_i = Y_i/√(ρAL), generalised mass 1,
+  // stiffness ω_i², damping 2ζ_iω_i (ζ_i = ζ_1 ω_i/ω_1, as the beam route), exported at the
+  // bogie centres and the body centre (FE x = ride x − L/2). The FE route must then give the beam
+  // route's floor PSD and Wz to round-off.
+  using namespace carbody::ride;
+  RideVehicle beam_vehicle = issue_vehicle();
+  const carbody::dva::FreeFreeBeam beam(beam_vehicle.length, beam_vehicle.body_mass, beam_vehicle.bending_stiffness);
+  const int n_modes = 3;
+  std::ostringstream json;
+  json.precision(17);
+  json << R"({"format": "carbody-reduced-body", "units": {"length": "m", "mass": "kg", "time": "s"},
+  "floating_frame": true,
+  "rigid_body": {"mass": 32000, "center_of_mass": [0, 0, 0],
+                 "inertia_about_center_of_mass": [[1e6, 0, 0], [0, 1.97e6, 0], [0, 0, 2e6]]}, "modes": [)";
+  for (int i = 1; i <= n_modes; ++i) json << (i > 1 ? "," : "") << "{\"frequency_hz\": " << beam.frequency_hz(i) << "}";
+  json << "],\n";
+  for (const char* name : {"generalized_mass", "generalized_stiffness", "modal_damping"}) {
+    json << "\"" << name << "\": [";
+    for (int i = 1; i <= n_modes; ++i) {
+      json << (i > 1 ? "," : "") << "[";
+      for (int k = 1; k <= n_modes; ++k) {
+        double value = 0.0;
+        if (i == k) {
+          const double omega = beam.omega(i);
+          value = std::string(name) == "generalized_mass" ? 1.0
+                  : std::string(name) == "generalized_stiffness" ? omega * omega
+                                                                 : 2.0 * 0.02 * omega / beam.omega(1) * omega;
+        }
+        json << (k > 1 ? "," : "") << value;
+      }
+      json << "]";
+    }
+    json << "],\n";
+  }
+  json << "\"nodes\": [";
+  const double xs[3] = {12.5 - 9.5, 12.5, 12.5 + 9.5};
+  for (int p = 0; p < 3; ++p) {
+    for (const double y : {-1.4, 1.4}) {  // left and right: the lookup averages them
+      json << (p || y > 0 ? "," : "") << "{\"id\": " << 10 * p + (y > 0) << ", \"role\": \"interface\", \"position\": ["
+           << xs[p] - 12.5 << ", " << y << ", 0], \"shape\": [";
+      for (int i = 1; i <= n_modes; ++i) {
+        json << (i > 1 ? "," : "") << "[0, 0, " << beam.bending_shape(i, xs[p]) / std::sqrt(beam.mass()) << ", 0, 0, 0]";
+      }
+      json << "]}";
+    }
+  }
+  json << "]}\n";
+  const std::string dir = std::filesystem::temp_directory_path() / ("carbody_ride_fe_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/body.json") << json.str();
+  std::ofstream(dir + "/vehicle.yaml") << "carbody: {length: 25.0, reduced_basis: body.json, x_centre: 0.0}\n"
+                                          "track: {spectrum: german_low, speed_kmh: 160}\n";
+  const RideVehicle fe_vehicle = read_ride_vehicle(dir + "/vehicle.yaml");
+  ASSERT_TRUE(fe_vehicle.reduced_basis.has_value());
+  EXPECT_DOUBLE_EQ(fe_vehicle.body_mass, 32000.0);
+  EXPECT_DOUBLE_EQ(fe_vehicle.pitch_inertia, 1.97e6);
+  const RideModel fe = assemble_ride_model(fe_vehicle, 0);
+  const RideModel analytic = assemble_ride_model(beam_vehicle, n_modes);
+  EXPECT_EQ(fe.n_bending, n_modes);
+  EXPECT_NEAR(fe.first_flexible_hz, 10.0, 1e-9);
+  const RideSweep a = ride_sweep(analytic, "german_low", {120.0, 160.0});
+  const RideSweep b = ride_sweep(fe, "german_low", {120.0, 160.0});
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_NEAR(b.points[i].wz, a.points[i].wz, 1e-9 * a.points[i].wz) << a.points[i].position;
+    EXPECT_NEAR(b.points[i].rms_acceleration, a.points[i].rms_acceleration, 1e-9 * a.points[i].rms_acceleration);
+  }
+  // A point the file does not export is an input error naming it.
+  std::ofstream(dir + "/far.yaml") << "carbody: {length: 25.0, reduced_basis: body.json, x_centre: 5.0}\n";
+  EXPECT_THROW(assemble_ride_model(read_ride_vehicle(dir + "/far.yaml"), 0), carbody::InputError);
 }
