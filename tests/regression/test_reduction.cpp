@@ -755,6 +755,27 @@ TEST(Reduction, ExportedFilesReadBackWithIndependentReaders) {
   std::string header;
   std::getline(mtx, header);
   EXPECT_EQ(header, "%%MatrixMarket matrix array real general");
+
+  // Raw Craig–Bampton: the header counts the constraint modes as NCONSTRAINT (MBDyn's modal.cc
+  // sums NNORMAL + NATTACHED + NCONSTRAINT − NREJECTED), and the generalised mass is not diagonal.
+  ReduceOptions raw;
+  raw.method = ReductionMethod::CraigBampton;
+  raw.orthonormalize = false;
+  const ReductionOutcome cb = reduce_model(model, raw, false);
+  ASSERT_TRUE(cb.ok()) << cb.message;
+  const std::string cb_dir = fresh_directory("reduce_files_cb");
+  write_reduced_body(cb_dir, cb.body, {"mbdyn", "sid"});
+  const FemFile cb_fem = read_fem(cb_dir + "/model.fem");
+  EXPECT_EQ(cb_fem.n_constraint, 12);
+  EXPECT_EQ(cb_fem.n_attached, 0);
+  EXPECT_EQ(cb_fem.n_normal, cb.body.n_fixed_interface);
+  ASSERT_EQ(cb_fem.n_modes(), cb.body.n_modes());
+  EXPECT_GT(max_abs(cb_fem.mass - Eigen::MatrixXd(cb_fem.mass.diagonal().asDiagonal())), 1e-3 * max_abs(cb_fem.mass));
+  EXPECT_LT(max_abs(cb_fem.mass - cb.body.mass), 1e-15 * max_abs(cb.body.mass));
+  EXPECT_LT(max_abs(cb_fem.shapes.back() - cb.body.shapes.col(cb.body.n_modes() - 1).reshaped(6, 3).transpose()), 1e-15);
+  const SidFile cb_sid = read_sid(cb_dir + "/model.SID_FEM");
+  ASSERT_EQ(cb_sid.n_modes, cb.body.n_modes());
+  EXPECT_LT(max_abs(cb_sid.blocks.at("Me").m0 - cb.body.mass), 1e-10 * max_abs(cb.body.mass));
 }
 
 TEST(Reduction, CommandLineWritesTheFilesAndRejectsBadInterfaces) {
