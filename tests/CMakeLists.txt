@@ -64,5 +64,5 @@ carbody_add_gtest(test_ride LABEL unit
   LIBS carbody::ride)
 
 carbody_add_gtest(test_dva_fe LABEL regression
-  SOURCES regression/test_dva_fe.cpp
+  SOURCES regression/test_dva_fe.cpp regression/test_ride_fe.cpp
   LIBS carbody::pipeline)
