@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 using namespace carbody;
@@ -53,12 +54,14 @@ TEST(RideFeRoute, ReducedBeamBodyMatchesTheAnalyticBeamRoute) {
   // reduced_basis is relative to the vehicle file; an absolute path stays absolute.
   const ride::RideVehicle fe_vehicle = ride::read_ride_vehicle(dir + "/vehicle.yaml");
   EXPECT_NEAR(fe_vehicle.body_mass, kMass, 1e-9 * kMass);
-  EXPECT_NEAR(fe_vehicle.pitch_inertia, kMass * kLength * kLength / 12.0, 1e-6 * kMass * kLength * kLength / 12.0);
+  // Pitch inertia of the uniform beam about its CG: m L²/12 plus the section's own ρ I_y L.
+  const double pitch_inertia = kMass * kLength * kLength / 12.0 + kRho * (ei / kE) * kLength;
+  EXPECT_NEAR(fe_vehicle.pitch_inertia, pitch_inertia, 1e-9 * pitch_inertia);
 
   ride::RideVehicle beam_vehicle;
   beam_vehicle.length = kLength;
   beam_vehicle.body_mass = kMass;
-  beam_vehicle.pitch_inertia = kMass * kLength * kLength / 12.0;  // the uniform FE beam's own
+  beam_vehicle.pitch_inertia = pitch_inertia;  // the uniform FE beam's own
   beam_vehicle.bending_stiffness = ei;
   beam_vehicle.damping_ratio = 0.02;
   const ride::RideModel fe = ride::assemble_ride_model(fe_vehicle, 0);
@@ -71,6 +74,10 @@ TEST(RideFeRoute, ReducedBeamBodyMatchesTheAnalyticBeamRoute) {
   for (std::size_t i = 0; i < a.points.size(); ++i) {
     // Differences: FE discretisation (< 0.1 % in f_1), 2 % modal damping on bending 2-3 where the
     // beam route has Kelvin-Voigt (ζ ∝ ω), and the attachment modes' static correction.
+    std::printf("%s %.0f km/h: Wz beam %.4f FE %.4f (%+.3f %%), rms beam %.5f FE %.5f (%+.3f %%)\n", a.points[i].position.c_str(),
+                a.points[i].speed_kmh, a.points[i].wz, b.points[i].wz, 100.0 * (b.points[i].wz / a.points[i].wz - 1.0),
+                a.points[i].rms_acceleration, b.points[i].rms_acceleration,
+                100.0 * (b.points[i].rms_acceleration / a.points[i].rms_acceleration - 1.0));
     EXPECT_NEAR(b.points[i].wz, a.points[i].wz, 1e-2 * a.points[i].wz) << a.points[i].position << " " << a.points[i].speed_kmh;
     EXPECT_NEAR(b.points[i].rms_acceleration, a.points[i].rms_acceleration, 3e-2 * a.points[i].rms_acceleration)
         << a.points[i].position << " " << a.points[i].speed_kmh;
