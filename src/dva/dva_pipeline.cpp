@@ -17,32 +17,32 @@
 
 namespace carbody::dva {
 
-namespace {
-
-/// Numbers for CSV: round-trip precision, "nan" where a value does not apply.
-std::string number(double value) {
+std::string csv_number(double value) {
   if (std::isnan(value)) return "nan";
   char text[40];
   std::snprintf(text, sizeof text, "%.10g", value);
   return text;
 }
 
+std::string format_number(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+namespace {
+
 void write_table(const std::string& path, const NumericTable& table) {
   write_file_atomically(path, [&](std::ostream& out) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) out << (c ? "," : "") << table.columns[c];
     out << "\n";
     for (const auto& row : table.rows) {
-      for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << number(row[c]);
+      for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_number(row[c]);
       out << "\n";
     }
   });
 }
 
-std::string format(const char* pattern, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
 
 ConfigurationModes configuration(const std::string& name, const BeamAbsorberSystem& system) {
   return {name, system.undamped_modes(), system.dof_names(), system.n_body_dofs()};
@@ -57,12 +57,12 @@ void print_report(const VehicleFile& vehicle, const DvaReport& report, std::ostr
   std::string basis;
   for (const auto& mode : report.basis) basis += (basis.empty() ? "" : ", ") + mode.name();
   out << "carbody dva: " << vehicle.path << " (analytic: uniform free-free Euler-Bernoulli beam)\n";
-  out << "  car body: L = " << format("%.3f", beam.length()) << " m, M = " << format("%.0f", beam.mass())
-      << " kg, EI = " << format("%.4e", beam.bending_stiffness()) << " N*m^2, zeta_b = "
-      << format("%.3f", report.body_damping_ratio) << "\n";
+  out << "  car body: L = " << format_number("%.3f", beam.length()) << " m, M = " << format_number("%.0f", beam.mass())
+      << " kg, EI = " << format_number("%.4e", beam.bending_stiffness()) << " N*m^2, zeta_b = "
+      << format_number("%.3f", report.body_damping_ratio) << "\n";
   out << "  bare bending frequencies:";
   for (const auto& mode : report.basis) {
-    if (mode.kind == BeamModeKind::Bending) out << " f" << mode.bending_index << " = " << format("%.3f", beam.frequency_hz(mode.bending_index)) << " Hz";
+    if (mode.kind == BeamModeKind::Bending) out << " f" << mode.bending_index << " = " << format_number("%.3f", beam.frequency_hz(mode.bending_index)) << " Hz";
   }
   out << "\n  basis: " << basis << "\n";
   if (!vehicle.other_sections.empty()) {
@@ -127,19 +127,19 @@ void write_outputs(const std::string& dir, const VehicleFile& vehicle, const Dva
            "n_mounts,k_opt_per_mount,c_opt_per_mount,f_low_hz,f_high_hz\n";
     for (std::size_t k = 0; k < report.designs.size(); ++k) {
       const AbsorberDesign& d = report.designs[k];
-      out << d.name << "," << number(d.mass) << "," << number(report.positions[k]) << "," << number(d.mass / beam.mass())
-          << "," << number(d.shape_value) << "," << number(d.effective_ratio) << "," << number(d.frequency_hz) << ","
-          << number(d.damping_ratio) << "," << number(d.stiffness) << "," << number(d.damping) << "," << d.n_mounts
-          << "," << number(d.stiffness_per_mount) << "," << number(d.damping_per_mount) << ","
-          << number(report.item_branches[k].first) << "," << number(report.item_branches[k].second) << "\n";
+      out << d.name << "," << csv_number(d.mass) << "," << csv_number(report.positions[k]) << "," << csv_number(d.mass / beam.mass())
+          << "," << csv_number(d.shape_value) << "," << csv_number(d.effective_ratio) << "," << csv_number(d.frequency_hz) << ","
+          << csv_number(d.damping_ratio) << "," << csv_number(d.stiffness) << "," << csv_number(d.damping) << "," << d.n_mounts
+          << "," << csv_number(d.stiffness_per_mount) << "," << csv_number(d.damping_per_mount) << ","
+          << csv_number(report.item_branches[k].first) << "," << csv_number(report.item_branches[k].second) << "\n";
     }
   });
   write_file_atomically(dir + "/dva_modes.csv", [&](std::ostream& out) {
     out << "configuration,mode,frequency_hz,dominant,body_share\n";
     for (const auto& config : report.configurations) {
       for (std::size_t i = 0; i < config.modes.frequency_hz.size(); ++i) {
-        out << config.configuration << "," << i + 1 << "," << number(config.modes.frequency_hz[i]) << ","
-            << config.modes.dominant[i] << "," << number(body_share(config, static_cast<int>(i))) << "\n";
+        out << config.configuration << "," << i + 1 << "," << csv_number(config.modes.frequency_hz[i]) << ","
+            << config.modes.dominant[i] << "," << csv_number(body_share(config, static_cast<int>(i))) << "\n";
       }
     }
   });
@@ -288,7 +288,7 @@ int run_dva(const DvaOptions& options) {
     write_file_atomically(options.out_dir + "/study.json", [&](std::ostream& out) { out << about.dump(2) << "\n"; });
     if (!options.quiet) {
       std::cout << "\n  parameter studies for item " << study.item_name << " alone on the bare body (FRF: force at x = "
-                << format("%.3f", study.force_position) << " m, response at x = " << format("%.3f", study.response_position)
+                << format_number("%.3f", study.force_position) << " m, response at x = " << format_number("%.3f", study.response_position)
                 << " m)\n  wrote " << options.out_dir << "/study_{mass,suspension,damping,position,frf}.csv, study.json; plot with "
                 << "tools/plot_dva.py " << options.out_dir << "\n";
     }

@@ -19,13 +19,6 @@ namespace carbody::dva {
 
 namespace {
 
-std::string number(double value) {
-  if (std::isnan(value)) return "nan";
-  char text[40];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
-
 /// The YAML entry name of a model spring: a group expansion appends "[node id]".
 std::string entry_name(const std::string& spring_name) {
   const auto bracket = spring_name.rfind('[');
@@ -74,17 +67,11 @@ Vec3 parse_axis(const std::string& direction) {
   return Vec3::UnitZ();
 }
 
-std::string format(const char* pattern, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
-
 void print_report(const FeDvaReport& report, std::ostream& out) {
   out << "carbody dva: " << report.model_file << " (FE route)\n";
-  out << "  bare body: " << format("%.0f", report.bare_mass) << " kg without the " << report.items.size()
+  out << "  bare body: " << format_number("%.0f", report.bare_mass) << " kg without the " << report.items.size()
       << " elastically mounted items; target mode " << report.target_mode + 1 << " (" << report.target_label << ") "
-      << format("%.3f", report.target_frequency_hz) << " Hz\n";
+      << format_number("%.3f", report.target_frequency_hz) << " Hz\n";
   if (!report.rigid_items.empty()) {
     std::string list;
     for (const auto& name : report.rigid_items) list += (list.empty() ? "" : ", ") + name;
@@ -169,7 +156,7 @@ void write_tuned_yaml(const std::string& model_path, const std::string& out_path
   emitter << root;
   write_file_atomically(out_path, [&](std::ostream& out) {
     out << "# " << report.model_file << " with the equipment mounts tuned by `carbody dva` to mode "
-        << report.target_mode + 1 << " (" << report.target_label << ", " << format("%.4f", report.target_frequency_hz)
+        << report.target_mode + 1 << " (" << report.target_label << ", " << format_number("%.4f", report.target_frequency_hz)
         << " Hz of the bare body)\n"
         << emitter.c_str() << "\n";
   });
@@ -181,12 +168,12 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
            "n_mounts,k_opt_per_mount,c_opt_per_mount,f_low_hz,f_high_hz\n";
     for (std::size_t k = 0; k < report.items.size(); ++k) {
       const AbsorberDesign& d = report.designs[k].design;
-      out << d.name << "," << number(d.mass) << "," << number(report.items[k].position.x() - report.body_origin_x) << ","
-          << number(d.mass / report.bare_mass) << "," << number(d.shape_value) << "," << number(d.effective_ratio) << ","
-          << number(d.frequency_hz) << "," << number(d.damping_ratio) << "," << number(d.stiffness) << ","
-          << number(d.damping) << "," << d.n_mounts << "," << number(d.stiffness_per_mount) << ","
-          << number(d.damping_per_mount) << "," << number(report.branches[k].first) << ","
-          << number(report.branches[k].second) << "\n";
+      out << d.name << "," << csv_number(d.mass) << "," << csv_number(report.items[k].position.x() - report.body_origin_x) << ","
+          << csv_number(d.mass / report.bare_mass) << "," << csv_number(d.shape_value) << "," << csv_number(d.effective_ratio) << ","
+          << csv_number(d.frequency_hz) << "," << csv_number(d.damping_ratio) << "," << csv_number(d.stiffness) << ","
+          << csv_number(d.damping) << "," << d.n_mounts << "," << csv_number(d.stiffness_per_mount) << ","
+          << csv_number(d.damping_per_mount) << "," << csv_number(report.branches[k].first) << ","
+          << csv_number(report.branches[k].second) << "\n";
     }
   });
   write_file_atomically(dir + "/dva_modes.csv", [&](std::ostream& out) {
@@ -194,8 +181,8 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
     for (const auto& config : report.configurations) {
       for (int j = 0; j < config.outcome.modal.n_modes(); ++j) {
         const std::string label = j < static_cast<int>(config.outcome.labels.size()) ? config.outcome.labels[j].label : "";
-        out << config.name << "," << j + 1 << "," << number(frequency_hz(config.outcome.modal.omega2[j])) << ",\""
-            << label << "\"," << number(config.mac[j]) << "\n";
+        out << config.name << "," << j + 1 << "," << csv_number(frequency_hz(config.outcome.modal.omega2[j])) << ",\""
+            << label << "\"," << csv_number(config.mac[j]) << "\n";
       }
     }
   });

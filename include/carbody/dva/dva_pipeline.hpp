@@ -65,6 +65,12 @@ struct DvaReport {
   std::vector<ConfigurationModes> configurations;
 };
 
+/// A number for the CSV outputs: 10 significant digits (round-trip for the tables), "nan" where a
+/// value does not apply.
+std::string csv_number(double value);
+/// printf-style formatting of one number for the printed tables.
+std::string format_number(const char* pattern, double value);
+
 /// The analytic route on a vehicle file already read (no I/O).
 DvaReport analyse_vehicle(const VehicleFile& vehicle, bool rigid_modes, int bending_modes);
 
