@@ -43,8 +43,10 @@
 ///     slice on the MUMPS LDLᵀ of K − b_k M at its lower boundary b_k, whose inertia is the count
 ///     ν(b_k) that certifies the slice below it; each slice is certified by ν(b_{k+1}) − ν(b_k) and
 ///     the last boundary is fmax (count N), so the certificate is the same as above.
-/// Limitations: Spectra's Lanczos is single-vector (one triangular solve per step, no block
-/// solves); each slice boundary costs one MUMPS factorisation, so the solve wall is ≳ (number of
+///     Inside a slice the eigensolver is the block Krylov–Schur of block_krylov_schur.hpp (block
+///     solves; ModalOptions::block_size) or Spectra (block_size = 0).
+/// Limitations: the single-shift path (few modes) uses Spectra's single-vector Lanczos (one
+/// triangular solve per step); each slice boundary costs one MUMPS factorisation, so the solve wall is ≳ (number of
 /// slices + 1) factorisations; the modes found are held in memory (n × N), as in the result.
 #include <carbody/core/error.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>

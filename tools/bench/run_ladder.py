@@ -9,8 +9,9 @@ measured in the same process. --extra adds runs of other solver variants (before
 machine it ran on, and the raw JSON lines next to it (BENCHMARKS.jsonl).
 
 usage: tools/bench/run_ladder.py [--sizes 0.3,0.15] [--fmax 16] [--extra 0.15:single] [--out FILE]
-Variants: default (ModalOptions defaults: sliced above 90 modes), single (slicing off: the
-single-shift solver, "before"), block8 / block16 (block Krylov-Schur in the slices).
+Variants: default (ModalOptions defaults: sliced above 90 modes, block Krylov-Schur with 8-vector
+blocks), single (slicing off: the single-shift solver, "before"), spectra (sliced, Spectra's
+single-vector Lanczos in the slices), block8 / block16 (block size of the Krylov-Schur).
 A benchmark, not a test: run it on an otherwise idle machine (check `uptime`).
 """
 import argparse
@@ -62,7 +63,8 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, {mem_kb / 2**20:.0f} GiB RAM, {platform.platform()}"
 
 
-VARIANTS = {"default": [], "single": ["--single"], "block8": ["--block", "8"], "block16": ["--block", "16"]}
+VARIANTS = {"default": [], "single": ["--single"], "spectra": ["--block", "0"], "block8": ["--block", "8"],
+            "block16": ["--block", "16"]}
 
 
 def run_bench(model, variant, out):
@@ -85,7 +87,7 @@ def main():
     parser.add_argument("--sizes", default="0.2,0.1", help="element sizes [m]")
     parser.add_argument("--fmax", type=float, default=16.0)
     parser.add_argument("--extra", default="",
-                        help="extra runs SIZE:VARIANT,... with VARIANT single (slicing off), block8, block16")
+                        help="extra runs SIZE:VARIANT,... with VARIANT single (slicing off), spectra, block8, block16")
     parser.add_argument("--out", default=os.path.join(ROOT, "validation", "BENCHMARKS.md"))
     args = parser.parse_args()
     extra = {}

@@ -15,6 +15,8 @@
 /// 228–272; Code_Aster CALC_MODES 'BANDE'; SLEPc spectrum slicing). When the count N exceeds
 /// ~1.5 slices (ModalOptions::slice_modes), the band is cut into slices (b_k, b_{k+1}], each solved by
 /// its own shift-invert Lanczos with a basis sized for the slice, not for N:
+///  - the eigensolver in a slice is a block Krylov–Schur (block_krylov_schur.hpp, block solves of
+///    block_size vectors) or, with block_size = 0, Spectra's single-vector Lanczos;
 ///  - slice 1 uses the CHOLMOD LLᵀ at σ₀ < 0 as above;
 ///  - every later slice uses σ_k = b_k, a boundary placed in a gap of the modes already found, and
 ///    the MUMPS LDLᵀ of the indefinite K − b_k M (MumpsShiftInvert): one factorisation gives both
@@ -51,8 +53,9 @@ struct ModalOptions {
   int slice_modes = 0;
   /// Eigensolver inside a slice: 0 = Spectra's single-vector shift-invert Lanczos (one triangular
   /// solve per step); p > 0 = block Krylov–Schur (block_krylov_schur.hpp) with p-vector block
-  /// solves, which cost several times less per vector. Used by the sliced solver only.
-  int block_size = 0;
+  /// solves, which cost several times less per vector (94k-DOF shell box, 222 modes: 173 s
+  /// against 248 s, validation/BENCHMARKS.md). Used by the sliced solver only.
+  int block_size = 8;
 };
 
 enum class ModalStatus {
