@@ -53,8 +53,8 @@ struct ModalOptions {
   int slice_modes = 0;
   /// Eigensolver inside a slice: 0 = Spectra's single-vector shift-invert Lanczos (one triangular
   /// solve per step); p > 0 = block Krylov–Schur (block_krylov_schur.hpp) with p-vector block
-  /// solves, which cost several times less per vector (94k-DOF shell box, 222 modes: 173 s
-  /// against 248 s, validation/BENCHMARKS.md). Used by the sliced solver only.
+  /// solves, which cost several times less per vector (94k-DOF shell box, 222 modes, one shared-
+  /// machine run: 173 s against 248 s; validation/BENCHMARKS.md). Used by the sliced solver only.
   int block_size = 8;
 };
 
