@@ -437,6 +437,25 @@ Index count_in(const EigenPairs& pairs, double lower, double upper) {
   return count;
 }
 
+/// The common end of both band solves: a result the solver called converged is downgraded to
+/// NotConverged when its eigenpairs fail the residual or M-orthogonality check; the message gets the
+/// reader's notes; the verdict is logged.
+ModalResult finish_result(ModalResult result, std::ostringstream& message, const std::string& notes,
+                          const ProgressLog& log) {
+  if (result.status == ModalStatus::Converged &&
+      (result.max_residual > kResidualLimit || result.max_orthogonality_error > kResidualLimit)) {
+    result.status = ModalStatus::NotConverged;
+    message << " But the eigenpairs fail the check: max relative residual " << result.max_residual
+            << ", max |Phi^T M Phi - I| " << result.max_orthogonality_error << " (limit "
+            << kResidualLimit << ").";
+  }
+  message << notes;
+  result.message = message.str();
+  log(to_string(result.status), ": ", result.message, " max residual ", result.max_residual,
+      ", orthogonality ", result.max_orthogonality_error);
+  return result;
+}
+
 /// The band solved slice by slice (modal_solver.hpp, "Many modes"). Called after the Sturm count
 /// at fmax; `result` carries σ₀, ω²max and the count timings. Slice k:
 ///  1. operator: CHOLMOD LLᵀ at σ₀ (k = 0) or the MUMPS LDLᵀ at its lower boundary b_k (computed
@@ -810,17 +829,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
   mass_normalise(M, result.modes);
   compute_modal_residuals(K, M, result);
   result.status = ModalStatus::Converged;
-  if (result.max_residual > kResidualLimit || result.max_orthogonality_error > kResidualLimit) {
-    result.status = ModalStatus::NotConverged;
-    message << " But the eigenpairs fail the check: max relative residual " << result.max_residual
-            << ", max |Phi^T M Phi - I| " << result.max_orthogonality_error << " (limit "
-            << kResidualLimit << ").";
-  }
-  message << notes;
-  result.message = message.str();
-  log(to_string(result.status), ": ", result.message, " max residual ", result.max_residual,
-      ", orthogonality ", result.max_orthogonality_error);
-  return result;
+  return finish_result(std::move(result), message, notes, log);
 }
 
 }  // namespace
@@ -1148,18 +1157,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
     message << " After " << result.n_attempts << " attempt(s).";
     if (saw_non_finite) message << " Non-finite Ritz values: M may not be positive definite.";
   }
-  if (result.status == ModalStatus::Converged &&
-      (result.max_residual > kResidualLimit || result.max_orthogonality_error > kResidualLimit)) {
-    result.status = ModalStatus::NotConverged;
-    message << " But the eigenpairs fail the check: max relative residual " << result.max_residual
-            << ", max |Phi^T M Phi - I| " << result.max_orthogonality_error << " (limit "
-            << kResidualLimit << ").";
-  }
-  message << notes;
-  result.message = message.str();
-  log(to_string(result.status), ": ", result.message, " max residual ", result.max_residual,
-      ", orthogonality ", result.max_orthogonality_error);
-  return result;
+  return finish_result(std::move(result), message, notes, log);
 }
 
 void compute_modal_residuals(const SparseMatrix& K, const SparseMatrix& M, ModalResult& result) {
