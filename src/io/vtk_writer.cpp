@@ -243,6 +243,9 @@ void write_grid_atomically(vtkUnstructuredGrid* grid, const std::string& path) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary, not base64
   writer->SetCompressorTypeToZLib();
+  // zlib level 1: mode shapes compress nearly as well as at VTK's default level 5 and several
+  // times faster (the VTK files are a large part of the output time at millions of DOF).
+  writer->SetCompressionLevel(1);
   writer->SetHeaderTypeToUInt64();  // blocks of arrays larger than 4 GB stay addressable
   writer->SetIdTypeToInt32();       // connectivity and offsets: half the size of vtkIdType
   const int written = writer->Write();

@@ -1,3 +1,4 @@
+#include <carbody/core/sparse_product.hpp>
 #include <carbody/elements/element_matrices.hpp>
 #include <carbody/post/modal_quantities.hpp>
 
@@ -21,12 +22,10 @@ Eigen::MatrixXd rigid_body_fields(const Mesh& mesh, const DofMap& dofs, const Ve
 ParticipationTable participation(const SparseMatrix& M, const Eigen::MatrixXd& modes,
                                  const Eigen::MatrixXd& rigid_fields) {
   ParticipationTable table;
-  const auto Ms = M.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd MR = Ms * rigid_fields;
+  const Eigen::MatrixXd MR = symmetric_lower_product(M, rigid_fields);
   const Eigen::MatrixXd L = modes.transpose() * MR;  // n_modes × 6
   const int n_modes = static_cast<int>(modes.cols());
-  table.generalized_mass.resize(n_modes);
-  for (int i = 0; i < n_modes; ++i) table.generalized_mass(i) = modes.col(i).dot(Ms * modes.col(i));
+  table.generalized_mass = symmetric_quadratic_forms(M, modes);
   for (int j = 0; j < 6; ++j) table.reference(j) = rigid_fields.col(j).dot(MR.col(j));
   table.factors = L.array().colwise() / table.generalized_mass.array();
   table.effective_mass = (L.array().square()).colwise() / table.generalized_mass.array();
@@ -47,10 +46,8 @@ RigidModeCheck check_rigid_modes(const SparseMatrix& K, const SparseMatrix& M, c
   RigidModeCheck check;
   check.threshold_hz = threshold_hz;
   const double threshold_omega2 = std::pow(2.0 * kPi * threshold_hz, 2);
-  const auto Ks = K.selfadjointView<Eigen::Lower>();
-  const auto Ms = M.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd MR = Ms * rigid_fields;
-  const Eigen::MatrixXd rigid_k = rigid_fields.transpose() * (Ks * rigid_fields);
+  const Eigen::MatrixXd MR = symmetric_lower_product(M, rigid_fields);
+  const Eigen::MatrixXd rigid_k = rigid_fields.transpose() * symmetric_lower_product(K, rigid_fields);
   const Eigen::MatrixXd rigid_m = rigid_fields.transpose() * MR;
   // Rigid motions that move no mass (e.g. the rotation about the line through two point masses)
   // are dropped: eigenvalues of (RᵀKR, RᵀMR) on the range of RᵀMR only.

@@ -45,10 +45,17 @@
 ///     the last boundary is fmax (count N), so the certificate is the same as above.
 ///     Inside a slice the eigensolver is the block Krylov–Schur of block_krylov_schur.hpp (block
 ///     solves; ModalOptions::block_size) or Spectra (block_size = 0).
-/// Limitations: the single-shift path (few modes) uses Spectra's single-vector Lanczos (one
-/// triangular solve per step); each slice boundary costs one MUMPS factorisation, so the solve wall is ≳ (number of
-/// slices + 1) factorisations; the modes found are held in memory (n × N), as in the result.
+///  7. Eigensolver: the block Krylov–Schur of block_krylov_schur.hpp (block solves of
+///     ModalOptions::block_size vectors, basis bounded by max_basis_gb) on the single shift as in
+///     the slices; Spectra's single-vector Lanczos with block_size = 0, and as the fallback when
+///     the block basis would not fit in a small space. The factor is freed before the final
+///     residual check; the returned modes are moved, not copied (n × N is 2.4 GB at 3.7M DOF and
+///     80 modes).
+/// Limitations: each slice boundary costs one MUMPS factorisation, so the sliced solve wall is
+/// ≳ (number of slices + 1) factorisations; the modes found are held in memory (n × N), as in the
+/// result.
 #include <carbody/core/error.hpp>
+#include <carbody/core/sparse_product.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/modal_solver.hpp>
@@ -67,7 +74,6 @@
 #include <numeric>
 #include <random>
 #include <sstream>
-#include <type_traits>
 #include <vector>
 
 namespace carbody {
@@ -131,7 +137,10 @@ struct EigenPairs {
 };
 
 /// Concatenates two sets and sorts them by ascending ω².
-EigenPairs merge_sorted(const EigenPairs& first, const EigenPairs& second, Index n) {
+EigenPairs merge_sorted(EigenPairs first, EigenPairs second, Index n) {
+  // One side empty (the first run, or nothing new): no copy of the n × N modes.
+  if (second.size() == 0 && first.modes.rows() == n) return first;
+  if (first.size() == 0 && second.modes.rows() == n) return second;
   const Index total = first.size() + second.size();
   std::vector<Index> order(static_cast<std::size_t>(total));
   std::iota(order.begin(), order.end(), Index{0});
@@ -206,13 +215,73 @@ class DeflatedShiftInvert {
 struct LanczosRun {
   EigenPairs pairs;
   bool all_converged = false;  ///< Spectra CompInfo::Successful
-  bool factorization_failed = false;
   bool non_finite = false;  ///< NaN/Inf Ritz values (M not positive definite?)
   std::string error;
-  double factorize_seconds = 0.0;  ///< time of op.set_shift() inside Spectra's constructor
   double lanczos_seconds = 0.0;
   Index n_restarts = 0;
+  bool no_room = false;  ///< the block basis does not fit in the (deflated) space: not run
 };
+
+/// Columns of a block Krylov–Schur basis for nev wanted pairs with blocks of p: ncv =
+/// max(2 nev, nev + 2p) + p (ARPACK's ncv ≥ 2 nev, and room for two blocks beyond the wanted
+/// ones), but the basis (ncv + p columns of n doubles) is held within max_basis_gb, down to
+/// nev + 2p: at 3.7M DOF one column is 29 MB, and 2 × 80 of them would not fit next to the
+/// factor in 24 GB. A smaller ncv costs restarts, not accuracy.
+Index block_basis_columns(Index nev, Index p, Index n, double max_basis_gb) {
+  const Index wanted = std::max(2 * nev, nev + 2 * p) + p;
+  const double column_gb = 8.0 * static_cast<double>(n) / 1e9;
+  const Index budget = static_cast<Index>(max_basis_gb / column_gb) - p;
+  return std::max(std::min(wanted, budget), nev + 2 * p);
+}
+
+/// One block Krylov–Schur run (block_krylov_schur.hpp) on the factor `inverse` at `shift`, wanted
+/// side above the shift, with `deflated` projected out; the converged pairs as ω² = shift + 1/θ
+/// (ascending). `no_room` when the basis and the deflated vectors would not fit in the space.
+template <typename Inverse>
+LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M,
+                     const Eigen::MatrixXd& deflated, Index nev, double shift, unsigned seed,
+                     const ModalOptions& options, const ProgressLog& log) {
+  LanczosRun run;
+  const Index n = M.rows();
+  BlockKrylovSchurOptions block;
+  block.block_size = options.block_size;
+  block.nev = nev;
+  block.ncv = block_basis_columns(nev, block.block_size, n, options.max_basis_gb);
+  block.tolerance = options.tolerance;
+  block.max_restarts = options.max_iterations;
+  block.seed = seed;
+  block.side = SpectrumSide::Above;
+  if (block.ncv + block.block_size + deflated.cols() > n) {
+    run.no_room = true;
+    return run;
+  }
+  log("block Krylov-Schur: nev=", nev, ", ncv=", block.ncv, ", block ", block.block_size, ", ",
+      deflated.cols(), " deflated");
+  const auto start_clock = Clock::now();
+  BlockKrylovSchurResult block_run;
+  try {
+    block_run = block_krylov_schur(inverse, M, deflated, block);
+  } catch (const std::exception& error) {
+    run.error = std::string("block Krylov-Schur failed: ") + error.what();
+  }
+  run.lanczos_seconds = seconds_since(start_clock);
+  run.all_converged = block_run.converged && !block_run.breakdown;
+  run.n_restarts = block_run.n_restarts;
+  log("  ", block_run.n_restarts, " restarts, ", block_run.n_block_solves, " block solves (",
+      block_run.n_solved_vectors, " vectors): solves ", block_run.solve_seconds,
+      " s, orthogonalisation ", block_run.orthogonalise_seconds, " s, Rayleigh-Ritz/restarts ",
+      block_run.restart_seconds, " s");
+  const Index count = block_run.theta.size();
+  run.pairs.omega2.resize(count);
+  for (Index j = 0; j < count; ++j) {
+    run.pairs.omega2[j] = shift + 1.0 / block_run.theta[j];
+    if (!std::isfinite(run.pairs.omega2[j])) run.non_finite = true;
+  }
+  // θ descending on the Above side: ω² ascending already.
+  run.pairs.modes = std::move(block_run.vectors);
+  run.pairs.modes.conservativeResize(n, count);
+  return run;
+}
 
 template <typename OpType>
 LanczosRun run_lanczos(OpType& op, const SparseMatrix& M, Index nev, Index ncv, double sigma,
@@ -221,22 +290,15 @@ LanczosRun run_lanczos(OpType& op, const SparseMatrix& M, Index nev, Index ncv, 
   using Solver = Spectra::SymGEigsShiftSolver<OpType, MassProduct, Spectra::GEigsMode::ShiftInvert>;
   LanczosRun run;
   MassProduct mass(M);
-  const auto factor_start = Clock::now();
   std::unique_ptr<Solver> eigs;
   try {
-    // The constructor calls op.set_shift(σ): for CholmodShiftInvert this is the factorisation.
+    // The constructor calls op.set_shift(σ): the deflated operator only checks that σ is the
+    // shift of the factor the caller computed.
     eigs = std::make_unique<Solver>(op, mass, nev, ncv, sigma);
-  } catch (const NumericalError& error) {
-    run.factorization_failed = true;
-    run.error = error.what();
-    return run;
   } catch (const std::exception& error) {
     run.error = std::string("Spectra setup failed: ") + error.what();
     return run;
   }
-  run.factorize_seconds = seconds_since(factor_start);
-  if constexpr (std::is_same_v<OpType, CholmodShiftInvert>)
-    log("factorised in ", run.factorize_seconds, " s");
   log("Lanczos: nev=", nev, ", ncv=", ncv);
 
   const auto lanczos_start = Clock::now();
@@ -262,7 +324,7 @@ LanczosRun run_lanczos(OpType& op, const SparseMatrix& M, Index nev, Index ncv, 
       run.pairs.modes.col(static_cast<Index>(j)) = vectors.col(finite[j]);
     }
   } catch (const std::exception& error) {
-    run.error = std::string("Spectra failed: ") + error.what();
+    run.error = std::string("Lanczos failed: ") + error.what();
   }
   run.lanczos_seconds = seconds_since(lanczos_start);
   return run;
@@ -299,10 +361,10 @@ bool solve_dense(const SparseMatrix& K, const SparseMatrix& M, double sigma, Eig
 /// Scales each mode to φᵀMφ = 1 and fixes its sign (largest-magnitude entry positive), so that
 /// repeated runs give the same shapes.
 void mass_normalise(const SparseMatrix& M, Eigen::MatrixXd& modes) {
+  const Eigen::VectorXd modal_masses = symmetric_quadratic_forms(M, modes);
   for (Index j = 0; j < modes.cols(); ++j) {
     auto phi = modes.col(j);
-    const Eigen::VectorXd mass_phi = M.selfadjointView<Eigen::Lower>() * phi;
-    const double modal_mass = phi.dot(mass_phi);
+    const double modal_mass = modal_masses[j];
     if (modal_mass > 0.0) phi /= std::sqrt(modal_mass);
     Index largest = 0;
     phi.cwiseAbs().maxCoeff(&largest);
@@ -338,8 +400,8 @@ Eigen::VectorXd relative_residuals(const SparseMatrix& K, const SparseMatrix& M,
   for (Index first = 0; first < n_modes; first += kResidualBlock) {
     const Index width = std::min(kResidualBlock, n_modes - first);
     const auto block = modes.middleCols(first, width);
-    const Eigen::MatrixXd K_block = K.selfadjointView<Eigen::Lower>() * block;
-    const Eigen::MatrixXd M_block = M.selfadjointView<Eigen::Lower>() * block;
+    const Eigen::MatrixXd K_block = symmetric_lower_product(K, block);
+    const Eigen::MatrixXd M_block = symmetric_lower_product(M, block);
     for (Index j = 0; j < width; ++j) {
       const double value = omega2[first + j];
       const double residual = (K_block.col(j) - value * M_block.col(j)).norm();
@@ -358,50 +420,58 @@ Eigen::VectorXd relative_residuals(const SparseMatrix& K, const SparseMatrix& M,
   return relative;
 }
 
+/// Keeps the columns (and values) of `pairs` listed in `keep` (ascending), in place.
+void keep_columns(EigenPairs& pairs, const std::vector<Index>& keep) {
+  for (std::size_t j = 0; j < keep.size(); ++j) {
+    const Index from = keep[j], to = static_cast<Index>(j);
+    if (from == to) continue;
+    pairs.omega2[to] = pairs.omega2[from];
+    pairs.modes.col(to) = pairs.modes.col(from);
+  }
+  const Index kept = static_cast<Index>(keep.size());
+  pairs.omega2.conservativeResize(kept);
+  pairs.modes.conservativeResize(pairs.modes.rows(), kept);  // column-major: shrinks in place
+}
+
 /// Verifies the pairs of one Lanczos run before they count towards the certificate or are locked:
 ///  - each vector is M-orthogonalised against the locked modes (twice, classical Gram–Schmidt):
 ///    within a repeated eigenvalue this keeps an eigenvector, and a vector that is (almost) a
 ///    copy of a locked one (remaining M-norm < ½) is dropped as a duplicate;
-///  - a pair whose relative residual exceeds kResidualLimit is dropped: Spectra's convergence flags
-///    can be stale when it stops on max_iterations, and a wrong pair must neither be counted nor
+///  - a pair whose relative residual exceeds kResidualLimit is dropped: convergence flags can be
+///    stale when a run stops on max_iterations, and a wrong pair must neither be counted nor
 ///    deflated.
+/// Blockwise (kResidualBlock columns, BLAS-3 against the locked modes, one pass over K and M per
+/// block) and in place: `pairs` is consumed, the accepted ones are returned in its storage.
 EigenPairs verified_pairs(const SparseMatrix& K, const SparseMatrix& M, const EigenPairs& locked,
-                          const EigenPairs& fresh, double shift_scale, Index& n_rejected) {
-  EigenPairs candidate = fresh;
+                          EigenPairs pairs, double shift_scale, Index& n_rejected) {
+  const Index count = pairs.size();
   std::vector<Index> keep;
-  for (Index j = 0; j < candidate.size(); ++j) {
-    auto phi = candidate.modes.col(j);
+  Eigen::MatrixXd mass_block;
+  for (Index first = 0; first < count; first += kResidualBlock) {
+    const Index width = std::min(kResidualBlock, count - first);
+    auto block = pairs.modes.middleCols(first, width);
+    mass_block.resize(block.rows(), width);
     for (int pass = 0; pass < 2 && locked.size() > 0; ++pass) {
-      const Eigen::VectorXd mass_phi = M.selfadjointView<Eigen::Lower>() * phi;
-      phi.noalias() -= locked.modes * (locked.modes.transpose() * mass_phi);
+      symmetric_lower_product(M, block, mass_block);
+      block.noalias() -= locked.modes * (locked.modes.transpose() * mass_block);
     }
-    const Eigen::VectorXd mass_phi = M.selfadjointView<Eigen::Lower>() * phi;
-    const double modal_mass = phi.dot(mass_phi);
-    if (!(modal_mass > 0.25)) continue;  // duplicate of a locked mode (or M-indefinite direction)
-    phi /= std::sqrt(modal_mass);
-    keep.push_back(j);
+    symmetric_lower_product(M, block, mass_block);
+    for (Index j = 0; j < width; ++j) {
+      const double modal_mass = block.col(j).dot(mass_block.col(j));
+      if (!(modal_mass > 0.25)) continue;  // duplicate of a locked mode (or M-indefinite)
+      block.col(j) /= std::sqrt(modal_mass);
+      keep.push_back(first + j);
+    }
   }
-  EigenPairs normalised;
-  normalised.omega2.resize(static_cast<Index>(keep.size()));
-  normalised.modes.resize(K.rows(), static_cast<Index>(keep.size()));
-  for (std::size_t j = 0; j < keep.size(); ++j) {
-    normalised.omega2[static_cast<Index>(j)] = candidate.omega2[keep[j]];
-    normalised.modes.col(static_cast<Index>(j)) = candidate.modes.col(keep[j]);
-  }
+  keep_columns(pairs, keep);
   const Eigen::VectorXd residual =
-      relative_residuals(K, M, normalised.omega2, normalised.modes, shift_scale, nullptr);
+      relative_residuals(K, M, pairs.omega2, pairs.modes, shift_scale, nullptr);
   std::vector<Index> good;
   for (Index j = 0; j < residual.size(); ++j)
     if (residual[j] <= kResidualLimit) good.push_back(j);
-  EigenPairs accepted;
-  accepted.omega2.resize(static_cast<Index>(good.size()));
-  accepted.modes.resize(K.rows(), static_cast<Index>(good.size()));
-  for (std::size_t j = 0; j < good.size(); ++j) {
-    accepted.omega2[static_cast<Index>(j)] = normalised.omega2[good[j]];
-    accepted.modes.col(static_cast<Index>(j)) = normalised.modes.col(good[j]);
-  }
-  n_rejected = fresh.size() - accepted.size();
-  return accepted;
+  keep_columns(pairs, good);
+  n_rejected = count - pairs.size();
+  return pairs;
 }
 
 enum class Verdict { Certified, Missing, Contradiction };
@@ -542,39 +612,14 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     const long solves_before = solves();
     LanczosRun run;
     if (options.block_size > 0) {
-      // Block Krylov–Schur (block_krylov_schur.hpp): p-vector block solves, wanted side above
-      // the shift (θ > 0 ⇔ ω² > σ): the modes below b_k are already certified.
-      BlockKrylovSchurOptions block;
-      block.block_size = options.block_size;
-      block.nev = nev;
-      block.ncv = std::max(2 * nev, nev + 2 * block.block_size) + block.block_size;
-      block.tolerance = options.tolerance;
-      block.max_restarts = options.max_iterations;
-      block.seed = seed;
-      block.side = SpectrumSide::Above;
-      if (block.ncv + block.block_size + deflation.size() > n) {
+      // Block Krylov–Schur: the wanted side is above the shift (θ > 0 ⇔ ω² > σ), the modes below
+      // b_k are already certified.
+      run = first ? run_block(cholmod, M, deflation.modes, nev, shift, seed, options, log)
+                  : run_block(mumps, M, deflation.modes, nev, shift, seed, options, log);
+      if (run.no_room) {
         last_run_converged = false;
         return 0;
       }
-      const auto start_clock = Clock::now();
-      BlockKrylovSchurResult block_run;
-      try {
-        block_run = first ? block_krylov_schur(cholmod, M, deflation.modes, block)
-                          : block_krylov_schur(mumps, M, deflation.modes, block);
-      } catch (const std::exception& error) {
-        run.error = std::string("block Krylov-Schur failed: ") + error.what();
-      }
-      run.lanczos_seconds = seconds_since(start_clock);
-      run.all_converged = block_run.converged && !block_run.breakdown;
-      run.n_restarts = block_run.n_restarts;
-      const Index count = block_run.theta.size();
-      run.pairs.omega2.resize(count);
-      for (Index j = 0; j < count; ++j) run.pairs.omega2[j] = shift + 1.0 / block_run.theta[j];
-      run.pairs.modes = std::move(block_run.vectors);
-      run.pairs.modes.conservativeResize(n, count);
-      // θ descending on the Above side: ω² ascending already; keep finite pairs only.
-      for (Index j = 0; j < count; ++j)
-        if (!std::isfinite(run.pairs.omega2[j])) run.non_finite = true;
     } else if (first) {
       DeflatedShiftInvert<CholmodShiftInvert> op(cholmod, M, deflation.modes, shift);
       op.project(start.data());
@@ -591,13 +636,15 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     last_run_converged = run.all_converged && run.error.empty();
     saw_non_finite = saw_non_finite || run.non_finite;
     Index n_rejected = 0;
-    const EigenPairs verified = verified_pairs(K, M, deflation, run.pairs, scale, n_rejected);
+    const EigenPairs verified =
+        verified_pairs(K, M, deflation, std::move(run.pairs), scale, n_rejected);
     if (n_rejected > 0) last_run_converged = false;
-    const EigenPairs fresh = pairs_above(verified, keep_above);
+    EigenPairs fresh = pairs_above(verified, keep_above);
     log("  ", run.pairs.size(), " of ", nev, " converged in ", run.lanczos_seconds, " s, ",
         fresh.size(), " new above the lower boundary", run.error.empty() ? "" : " - " + run.error);
-    found = merge_sorted(found, fresh, n);
-    return fresh.size();
+    const Index n_fresh = fresh.size();
+    found = merge_sorted(std::move(found), std::move(fresh), n);
+    return n_fresh;
   };
 
   auto fail = [&](ModalStatus status, const std::string& message) {
@@ -649,8 +696,16 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     Index nev = target + margin;
     for (;;) {
       run_slice(first, shift, keep_above, deflate_above, nev, seed(record.n_runs), record);
-      const EigenPairs fresh = pairs_above(found, keep_above);
-      const Index F = fresh.size();
+      struct {
+        Eigen::VectorXd omega2;
+      } fresh;  // the values above b_k (the modes are not needed to place the boundary)
+      {
+        Index first_above = 0;
+        while (first_above < found.size() && !(found.omega2[first_above] > keep_above))
+          ++first_above;
+        fresh.omega2 = found.omega2.tail(found.size() - first_above);
+      }
+      const Index F = fresh.omega2.size();
       Index below_fmax = 0;
       while (below_fmax < F && fresh.omega2[below_fmax] <= omega2_max) ++below_fmax;
       if (F > below_fmax || below_fmax >= Index{n_band} - count_lower) {
@@ -732,7 +787,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
               << in_slice << " modes found, Sturm counts " << count_lower << " and "
               << count_upper << " give " << expected << ", after " << record.n_runs
               << " run(s).";
-      if (!last_run_converged) message << " Spectra did not converge all requested modes.";
+      if (!last_run_converged) message << " The Lanczos iteration did not converge all requested modes.";
       if (saw_non_finite) message << " Non-finite Ritz values: M may not be positive definite.";
       const ModalStatus status = in_slice < expected && !last_run_converged
                                      ? ModalStatus::NotConverged
@@ -824,7 +879,8 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
   message << " (" << result.slices.size() << " slices, each certified by the Sturm counts at its"
           << " boundaries).";
   result.omega2 = found.omega2.head(kept);
-  result.modes = found.modes.leftCols(kept);
+  found.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
+  result.modes = std::move(found.modes);
   found = EigenPairs{};
   mass_normalise(M, result.modes);
   compute_modal_residuals(K, M, result);
@@ -1072,21 +1128,28 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
     if (attempt == 1) {
       log("factorising K - sigma M (n=", n, ", nnz=", K.nonZeros(), " + ", M.nonZeros(),
           " lower), sigma=", sigma, " rad^2/s^2");
+      const auto factor_start = Clock::now();
+      try {
+        inverse.set_shift(sigma);
+      } catch (const NumericalError& error) {
+        result.timings.factorize += seconds_since(factor_start);
+        log("factorisation failed: ", error.what());
+        return finish_empty(ModalStatus::FactorizationFailed, error.what());
+      }
+      result.timings.factorize += seconds_since(factor_start);
+      log("factorised in ", result.timings.factorize, " s (", inverse.factor_entries(),
+          " entries in L)");
     }
     log("attempt ", attempt, " of ", options.max_attempts, ", ", n_locked, " locked mode(s)");
-    const Eigen::VectorXd start_base = start_vector(n, 20240u + static_cast<unsigned>(attempt));
+    const unsigned seed = 20240u + static_cast<unsigned>(attempt);
 
     LanczosRun run;
-    if (attempt == 1) {
-      run = run_lanczos(inverse, M, nev, ncv, sigma, start_base, options, log);
-      result.timings.factorize += run.factorize_seconds;
-      if (run.factorization_failed) {
-        log("factorisation failed: ", run.error);
-        return finish_empty(ModalStatus::FactorizationFailed, run.error);
-      }
-    } else {
+    if (options.block_size > 0 && !whole_space)
+      run = run_block(inverse, M, locked.modes, nev, sigma, seed, options, log);
+    if (options.block_size == 0 || whole_space || run.no_room) {
+      // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).
       DeflatedShiftInvert<CholmodShiftInvert> deflated(inverse, M, locked.modes, sigma);
-      Eigen::VectorXd start = start_base;
+      Eigen::VectorXd start = start_vector(n, seed);
       deflated.project(start.data());
       run = run_lanczos(deflated, M, nev, ncv, sigma, start, options, log);
     }
@@ -1098,13 +1161,14 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
         run.error.empty() ? "" : " - " + run.error);
 
     Index n_rejected = 0;
-    const EigenPairs fresh = verified_pairs(K, M, locked, run.pairs, std::abs(sigma), n_rejected);
+    EigenPairs fresh =
+        verified_pairs(K, M, locked, std::move(run.pairs), std::abs(sigma), n_rejected);
     if (n_rejected > 0) {
       log("rejected ", n_rejected, " Ritz pair(s): duplicate of a locked mode or residual > ",
           kResidualLimit);
       last_run_converged = false;
     }
-    EigenPairs candidates = merge_sorted(locked, fresh, n);
+    EigenPairs candidates = merge_sorted(locked, std::move(fresh), n);
     verdict = certify(candidates);
     accepted = std::move(candidates);
     if (verdict != Verdict::Missing) break;
@@ -1116,11 +1180,14 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   result.capped = capped;
   result.sturm_count = certified_count;
   result.sturm_shift_omega2 = certified_shift;
+  inverse.release();  // the factor is the largest object: freed before the checks below
+  locked = EigenPairs{};
 
   // --- 5. Normalise, residuals, status ----------------------------------------------------------
   const Index kept = std::min(accepted_count, accepted.size());
   result.omega2 = accepted.omega2.head(kept);
-  result.modes = accepted.modes.leftCols(kept);
+  accepted.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
+  result.modes = std::move(accepted.modes);
   mass_normalise(M, result.modes);
   compute_modal_residuals(K, M, result);
   if (!used_dense) {
@@ -1153,7 +1220,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   } else {
     result.status = last_run_converged ? ModalStatus::SturmMismatch : ModalStatus::NotConverged;
     message << failure;
-    if (!last_run_converged) message << " Spectra did not converge all requested modes.";
+    if (!last_run_converged) message << " The Lanczos iteration did not converge all requested modes.";
     message << " After " << result.n_attempts << " attempt(s).";
     if (saw_non_finite) message << " Non-finite Ritz values: M may not be positive definite.";
   }

@@ -128,7 +128,7 @@ void MumpsShiftInvert::release() {
   m_factor_entries = 0.0;
 }
 
-SturmCountResult MumpsShiftInvert::factorize(double shift_omega2) {
+SturmCountResult MumpsShiftInvert::factorize(double shift_omega2, Use use) {
   release();
   m_shift = shift_omega2;
   SturmCountResult result;
@@ -171,6 +171,8 @@ SturmCountResult MumpsShiftInvert::factorize(double shift_omega2) {
   // reported in INFOG(28) instead of being counted with a roundoff-decided sign. A null pivot means
   // the shift coincides (to roundoff) with an eigenvalue, so the count is ambiguous by that many.
   icntl(id, 24) = 1;
+  // Count only: the factors are discarded during the factorisation (inertia still in INFOG(12)).
+  if (use == Use::CountOnly) icntl(id, 31) = 1;
 
   id.n = static_cast<MUMPS_INT>(m_K.rows());
   id.nnz = static_cast<MUMPS_INT8>(A.values.size());
@@ -219,6 +221,12 @@ SturmCountResult MumpsShiftInvert::factorize(double shift_omega2) {
   // INFOG(29): entries in the factors, a negative value counts millions.
   const MUMPS_INT entries = infog(id, 29);
   m_factor_entries = entries >= 0 ? double(entries) : -1e6 * double(entries);
+  if (use == Use::CountOnly) {
+    id.job = kJobEnd;  // nothing to solve with: free MUMPS' remaining workspace now
+    dmumps_c(&id);
+    m_factor_entries = 0.0;
+    return result;
+  }
   m_instance = std::move(instance);
   return result;
 }
@@ -257,7 +265,7 @@ SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, doubl
                   "sturm_count: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
                                      << "x" << M.cols() << ") must be square and of the same size");
   MumpsShiftInvert factor(K, M);
-  return factor.factorize(shift_omega2);  // the factor is freed with `factor`
+  return factor.factorize(shift_omega2, MumpsShiftInvert::Use::CountOnly);
 }
 
 }  // namespace carbody

@@ -1,17 +1,21 @@
 #!/usr/bin/python3
-"""Benchmark ladder (issue 8): a closed steel shell box (24 x 3 x 3 m, 5 mm, free-free, meshed by
-Gmsh with quads at decreasing element size), all modes up to fmax with the Sturm certificate.
+"""Benchmark ladder (issue 8): the default ICF coach (`carbody mesh coach --size H`, free-free, all
+modes up to the model's fmax = 25 Hz) or a closed steel shell box (24 x 3 x 3 m, 5 mm, free-free,
+meshed by Gmsh with quads), at decreasing element size, with the Sturm certificate.
 
 For every size it runs build/solver_bench (tools/bench/solver_bench.cpp) under /usr/bin/time -v and
 records the phases (read, dofs, assemble, factorize, lanczos, sturm, post, output), the peak RSS, the
 node/DOF/mode counts, the slices, and one reference CHOLMOD factorisation of the same K - sigma M
-measured in the same process. --extra adds runs of other solver variants (before/after comparison). Writes a Markdown report (default validation/BENCHMARKS.md) with the
-machine it ran on, and the raw JSON lines next to it (BENCHMARKS.jsonl).
+measured in the same process. --extra adds runs of other solver variants (before/after comparison). Writes a Markdown report (default validation/benchmarks/<model>_ladder.md) with the
+machine it ran on, and the raw JSON lines next to it (<model>_ladder.jsonl).
 
-usage: tools/bench/run_ladder.py [--sizes 0.3,0.15] [--fmax 16] [--extra 0.15:single] [--out FILE]
+usage: tools/bench/run_ladder.py [--model coach|box] [--sizes 0.2,0.1] [--fmax HZ] [--extra 0.1:spectra]
+                                [--own-ref] [--out FILE]
 Variants: default (ModalOptions defaults: sliced above 90 modes, block Krylov-Schur with 8-vector
-blocks), single (slicing off: the single-shift solver, "before"), spectra (sliced, Spectra's
-single-vector Lanczos in the slices), block8 / block16 (block size of the Krylov-Schur).
+blocks), single (slicing off: the single-shift solver), spectra (Spectra's single-vector Lanczos,
+the solver before session 3 on the single shift), block4 / block8 / block16 (block size).
+--own-ref: no separate reference factorisation; the solve's own CHOLMOD factorisation of
+K - sigma0 M (analysis + numeric) is the reference (saves two factorisations at millions of DOF).
 A benchmark, not a test: run it on an otherwise idle machine (check `uptime`).
 """
 import argparse
@@ -25,6 +29,7 @@ import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BENCH = os.path.join(ROOT, "build", "solver_bench")
+CARBODY = os.path.join(ROOT, "build", "carbody")
 
 GEO = """// Closed box {length} x {width} x {width} m, shells on its six faces (tools/bench/run_ladder.py).
 SetFactory("OpenCASCADE");
@@ -63,12 +68,16 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, {mem_kb / 2**20:.0f} GiB RAM, {platform.platform()}"
 
 
-VARIANTS = {"default": [], "single": ["--single"], "spectra": ["--block", "0"], "block8": ["--block", "8"],
-            "block16": ["--block", "16"]}
+VARIANTS = {"default": [], "single": ["--single"], "spectra": ["--block", "0"], "block4": ["--block", "4"],
+            "block8": ["--block", "8"], "block16": ["--block", "16"]}
 
 
-def run_bench(model, variant, out):
+def run_bench(model, variant, out, fmax, own_ref):
     command = ["/usr/bin/time", "-v", BENCH, model, "--out", out] + VARIANTS[variant]
+    if fmax:
+        command += ["--fmax", str(fmax)]
+    if own_ref:
+        command += ["--no-ref"]
     start = time.time()
     run = subprocess.run(command, capture_output=True, text=True)
     wall = time.time() - start
@@ -84,12 +93,22 @@ def run_bench(model, variant, out):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--model", choices=["coach", "box"], default="coach")
     parser.add_argument("--sizes", default="0.2,0.1", help="element sizes [m]")
-    parser.add_argument("--fmax", type=float, default=16.0)
+    parser.add_argument("--fmax", type=float, default=None,
+                        help="band limit [Hz] (default: the coach model's 25 Hz, 16 Hz for the box)")
+    parser.add_argument("--own-ref", action="store_true",
+                        help="use the solve's own CHOLMOD factorisation as the reference")
     parser.add_argument("--extra", default="",
                         help="extra runs SIZE:VARIANT,... with VARIANT single (slicing off), spectra, block8, block16")
-    parser.add_argument("--out", default=os.path.join(ROOT, "validation", "BENCHMARKS.md"))
+    parser.add_argument("--out", default=None,
+                        help="Markdown report (default validation/benchmarks/<model>_ladder.md; raw JSON lines next to it)")
     args = parser.parse_args()
+    if args.fmax is None and args.model == "box":
+        args.fmax = 16.0
+    if args.out is None:
+        args.out = os.path.join(ROOT, "validation", "benchmarks", f"{args.model}_ladder.md")
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     extra = {}
     for item in [x for x in args.extra.split(",") if x]:
         size, variant = item.split(":")
@@ -97,21 +116,26 @@ def main():
     records = []
     with tempfile.TemporaryDirectory() as work:
         for size in [float(s) for s in args.sizes.split(",")]:
-            case = os.path.join(work, f"box_{size:g}")
+            case = os.path.join(work, f"{args.model}_{size:g}")
             os.makedirs(case)
-            with open(os.path.join(case, "box.geo"), "w") as f:
-                f.write(GEO.format(length=24.0, width=3.0, size=size))
-            # Meshed here (not in the model's read phase): gmsh -2, quads recombined.
             mesh_start = time.time()
-            subprocess.run(["gmsh", "-2", os.path.join(case, "box.geo"), "-o", os.path.join(case, "box.msh"),
-                            "-v", "1"], check=True, capture_output=True)
+            if args.model == "coach":
+                subprocess.run([CARBODY, "mesh", "coach", "--size", str(size), "--out", case, "--binary"],
+                               check=True, capture_output=True)
+                model = os.path.join(case, "coach.yaml")
+            else:
+                with open(os.path.join(case, "box.geo"), "w") as f:
+                    f.write(GEO.format(length=24.0, width=3.0, size=size))
+                # Meshed here (not in the model's read phase): gmsh -2, quads recombined.
+                subprocess.run(["gmsh", "-2", os.path.join(case, "box.geo"), "-o", os.path.join(case, "box.msh"),
+                                "-v", "1"], check=True, capture_output=True)
+                model = os.path.join(case, "box.yaml")
+                with open(model, "w") as f:
+                    f.write(MODEL.format(fmax=args.fmax))
             print(f"size {size:g} m: meshed in {time.time() - mesh_start:.1f} s", flush=True)
-            model = os.path.join(case, "box.yaml")
-            with open(model, "w") as f:
-                f.write(MODEL.format(fmax=args.fmax))
             for variant in ["default"] + extra.get(size, []):
                 print(f"size {size:g} m, {variant}, load {os.getloadavg()[0]:.1f}", flush=True)
-                r = run_bench(model, variant, os.path.join(case, "out_" + variant))
+                r = run_bench(model, variant, os.path.join(case, "out_" + variant), args.fmax, args.own_ref)
                 r["size_m"] = size
                 r["variant"] = variant
                 records.append(r)
@@ -120,23 +144,33 @@ def main():
                       f"{len(r['slices'])} slice(s), peak {r['time_v_peak_rss_gb']:.2f} GB", flush=True)
 
     phases = ["read_s", "dofs_s", "assemble_s", "factorize_s", "lanczos_s", "sturm_s", "post_s", "output_s"]
+    command = (f"`tools/bench/run_ladder.py --model {args.model} --sizes {args.sizes}"
+               + (f" --fmax {args.fmax:g}" if args.fmax else "") + (f" --extra {args.extra}" if args.extra else "")
+               + (" --own-ref" if args.own_ref else "") + "`")
+    if args.model == "coach":
+        model_text = ("Model: the default ICF coach (`carbody mesh coach --size h`: MITC4/DKT shells, beams, "
+                      "7 equipment items on mounts), consistent mass, free-free, all modes up to 25 Hz with the "
+                      "Sturm certificate.")
+    else:
+        model_text = (f"Model: closed steel box 24 x 3 x 3 m, 5 mm shells (MITC4 quads, Gmsh size h), consistent "
+                      f"mass, free-free, all modes up to {args.fmax:g} Hz with the Sturm certificate.")
+    reference_text = ("ref = the solve's own CHOLMOD analysis + factorisation of K - sigma0 M (--own-ref)"
+                      if args.own_ref else
+                      "ref = one more CHOLMOD LL^T factorisation of K - sigma0 M (numeric, analysis reused) in "
+                      "the same process")
     lines = [
         "# Solver benchmarks (tools/bench/run_ladder.py)", "",
-        f"Machine: {machine()}. Run {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, command "
-        f"`tools/bench/run_ladder.py --sizes {args.sizes} --fmax {args.fmax:g}"
-        + (f" --extra {args.extra}" if args.extra else "") + "`.",
-        "The machine is shared (other jobs were running: the 1-minute load average before each run is given); "
-        "timings are wall-clock seconds.", "",
-        f"Model: closed steel box 24 x 3 x 3 m, 5 mm shells (MITC4 quads, Gmsh size h), consistent mass, "
-        f"free-free, all modes up to {args.fmax:g} Hz with the Sturm certificate. Phases as in `carbody solve` "
-        "(solver_bench.cpp): factorize = every factorisation used as an operator (CHOLMOD at sigma0 < 0, MUMPS "
-        "LDL^T at each slice boundary, whose inertia is that boundary's count), sturm = count-only "
-        "factorisations (MUMPS at fmax). ref = one CHOLMOD LL^T factorisation of K - sigma0 M (numeric, "
-        "analysis reused) in the same process; solve = wall time of the whole band solve (solve_modal_band: all "
-        "factorisations, Lanczos runs, counts, residual checks); solve/ref = solve / ref.", "",
+        f"Machine: {machine()}. Run {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, command {command}.",
+        "Timings are wall-clock seconds; the 1-minute load average before each run is given.", "",
+        model_text + " Phases as in `carbody solve` (solver_bench.cpp): factorize = every factorisation used as "
+        "an operator (CHOLMOD at sigma0 < 0, MUMPS LDL^T at each slice boundary, whose inertia is that "
+        "boundary's count), sturm = count-only factorisations (MUMPS at fmax, factors discarded). "
+        + reference_text + "; solve = wall time of the whole band solve (solve_modal_band: all "
+        "factorisations, Lanczos runs, counts, residual checks); solve/ref = solve / ref; peak RSS from "
+        "/usr/bin/time -v (whole process).", "",
         "| h [m] | nodes | DOFs | modes | solver | slices | status | " + " | ".join(p[:-2] for p in phases)
-        + " | solve | ref | solve/ref | assemble % | peak RSS [GB] | load |",
-        "|" + "---|" * (len(phases) + 13),
+        + " | solve | ref | solve/ref | assemble % | wall | peak RSS [GB] | load |",
+        "|" + "---|" * (len(phases) + 14),
     ]
     for r in records:
         total = sum(r[p] for p in phases)
@@ -145,7 +179,16 @@ def main():
             f"{r['variant']} | {len(r['slices'])} | {r['status']} | "
             + " | ".join(f"{r[p]:.2f}" for p in phases)
             + f" | {r['solve_s']:.1f} | {r['ref_factorize_s']:.2f} | {r['solve_s'] / r['ref_factorize_s']:.1f} | "
-            f"{100 * r['assemble_s'] / total:.1f} | {r['time_v_peak_rss_gb']:.2f} | {r['load_before']:.1f} |")
+            f"{100 * r['assemble_s'] / total:.1f} | {r['process_wall_s']:.0f} s | {r['time_v_peak_rss_gb']:.2f} | "
+            f"{r['load_before']:.1f} |")
+    default_runs = [r for r in records if r["variant"] == "default"]
+    if len(default_runs) >= 2:
+        import math
+        a, b = default_runs[0], default_runs[-1]
+        exponent = lambda key: math.log(b[key] / a[key]) / math.log(b["dofs"] / a["dofs"])
+        lines += ["", f"Cost growth from {a['dofs']} to {b['dofs']} DOFs (default runs, fitted end to end): "
+                      f"solve ~ DOF^{exponent('solve_s'):.2f}, factorisation ~ DOF^{exponent('factorize_s'):.2f}, "
+                      f"Lanczos ~ DOF^{exponent('lanczos_s'):.2f}, whole run ~ DOF^{exponent('process_wall_s'):.2f}."]
     lines += ["", "Slices of each run (lower-upper [Hz]: modes, Lanczos runs, factorisation s, Lanczos s):", ""]
     for r in records:
         parts = [f"{s['lower_hz']:.2f}-{s['upper_hz']:.2f}: {s['modes']}, {s['runs']}, {s['factorize_s']:.1f}, "

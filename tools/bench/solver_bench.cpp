@@ -12,7 +12,9 @@
 /// reported (`ref_analyse_s`, `ref_factorize_s`); peak RSS is read (getrusage) before that step.
 /// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR] [--prims]
 ///        [--block P]
-///   --block P: ModalOptions::block_size (0 = Spectra single-vector Lanczos in the slices).
+///   --block P: ModalOptions::block_size (0 = Spectra's single-vector Lanczos).
+///   --no-ref: skip the reference factorisations (at millions of DOF they add two factorisations
+///            to the run); the solve's own CHOLMOD factorisation at σ₀ (slice 1) is the reference.
 ///   --single: ModalOptions::allow_slicing = false (the single-shift solver, "before").
 ///   --prims: instead of the solve, the cost of the primitives at σ₀ (CHOLMOD LLᵀ) and at the
 ///            interior shift (2π·fmax/2)² (MUMPS LDLᵀ): factorisation, 20 single solves, one
@@ -56,7 +58,7 @@ double peak_rss_gb() {
 }
 
 int usage() {
-  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--out DIR] [--prims]\n";
+  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--out DIR] [--prims] [--no-ref]\n";
   return 2;
 }
 
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
   double fmax = -1.0;
   bool single = false;
   bool prims = false;
+  bool reference_run = true;
   int slice_modes = 0;
   int block_size = -1;  // -1: the ModalOptions default
   std::string out_dir;
@@ -77,6 +80,7 @@ int main(int argc, char** argv) {
     if (arg == "--fmax" && i + 1 < argc) fmax = std::atof(argv[++i]);
     else if (arg == "--single") single = true;
     else if (arg == "--prims") prims = true;
+    else if (arg == "--no-ref") reference_run = false;
     else if (arg == "--slice-modes" && i + 1 < argc) slice_modes = std::atoi(argv[++i]);
     else if (arg == "--block" && i + 1 < argc) block_size = std::atoi(argv[++i]);
     else if (arg == "--out" && i + 1 < argc) out_dir = argv[++i];
@@ -194,28 +198,33 @@ int main(int argc, char** argv) {
     const double max_residual = modal.max_residual;
     const int sturm = modal.sturm_count;
     const long nnz_k = system.K.nonZeros();
+    const double own_factorize_s = modal.slices.empty() ? -1.0 : modal.slices.front().factorize_seconds;
     outcome = SolveOutcome{};
-    CholmodShiftInvert reference(system.K, system.M);
-    clock = Clock::now();
-    reference.set_shift(sigma0);  // analyse + factorise (first call)
-    const double ref_first_s = seconds_since(clock);
-    clock = Clock::now();
-    reference.set_shift(sigma0);  // factorise only (analysis reused)
-    const double ref_factorize_s = seconds_since(clock);
-    const double lnz = reference.factor_entries();
-    reference.release();
+    double ref_first_s = own_factorize_s, ref_factorize_s = own_factorize_s, lnz = -1.0;
+    if (reference_run) {
+      CholmodShiftInvert reference(system.K, system.M);
+      clock = Clock::now();
+      reference.set_shift(sigma0);  // analyse + factorise (first call)
+      ref_first_s = seconds_since(clock);
+      clock = Clock::now();
+      reference.set_shift(sigma0);  // factorise only (analysis reused)
+      ref_factorize_s = seconds_since(clock);
+      lnz = reference.factor_entries();
+      reference.release();
+    }
 
     std::printf(
         "{\"model\":\"%s\",\"single\":%s,\"nodes\":%d,\"dofs\":%d,\"nnz_K\":%ld,\"modes\":%d,"
         "\"sturm\":%d,\"status\":\"%s\",\"max_residual\":%.3g,\"read_s\":%.3f,\"dofs_s\":%.3f,"
         "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,"
         "\"block\":%d,\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
-        "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,"
+        "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,\"ref_measured\":%s,"
         "\"slices\":[%s],\"message\":\"%s\"}\n",
         path.c_str(), single ? "true" : "false", model.mesh.n_nodes(),
         static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
         read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, options.block_size, solve_s,
-        post_s, output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, slices.str().c_str(),
+        post_s, output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, reference_run ? "true" : "false",
+        slices.str().c_str(),
         message.c_str());
     return 0;
   } catch (const std::exception& error) {

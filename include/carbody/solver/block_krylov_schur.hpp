@@ -36,6 +36,7 @@
 /// Limitations: no locking of converged vectors inside a run (they stay in the kept basis), no
 /// polynomial filtering; M positive definite is required (a non-positive M-norm is a breakdown).
 #include <carbody/core/error.hpp>
+#include <carbody/core/sparse_product.hpp>
 #include <carbody/core/types.hpp>
 
 #include <Eigen/Dense>
@@ -84,57 +85,13 @@ struct BlockKrylovSchurResult {
 namespace block_krylov_detail {
 
 using Index = Eigen::Index;
-using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Clock = std::chrono::steady_clock;
 
 inline double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Y = M X for M given by its lower triangle (entries above the diagonal are ignored, as in
-/// selfadjointView<Lower>). Columns are taken kProductChunk at a time through row-major copies,
-/// so that M is streamed once per chunk instead of once per column (Eigen's sparse-selfadjoint ×
-/// dense product loops over the columns) while the rows touched stay in cache (measured on the
-/// 40k-DOF shell box: 1.5 ms per column against 2.1 ms for Eigen, 4–5× slower with 119-column
-/// rows); a single column goes to Eigen's product.
-inline void symmetric_lower_product(const SparseMatrix& lower,
-                                    const Eigen::Ref<const Eigen::MatrixXd>& X,
-                                    Eigen::Ref<Eigen::MatrixXd> Y) {
-  constexpr Index kProductChunk = 16;
-  const Index n = lower.rows();
-  if (X.cols() == 1) {
-    Y.col(0).noalias() = lower.selfadjointView<Eigen::Lower>() * X.col(0);
-    return;
-  }
-  RowMajorMatrix x_rows, y_rows;
-  for (Index first = 0; first < X.cols(); first += kProductChunk) {
-    const Index p = std::min(kProductChunk, X.cols() - first);
-    x_rows = X.middleCols(first, p);
-    y_rows.setZero(n, p);
-    double own[kProductChunk];
-    for (Index col = 0; col < lower.outerSize(); ++col) {
-      const double* x_col = x_rows.data() + col * p;
-      for (Index j = 0; j < p; ++j) own[j] = 0.0;
-      for (SparseMatrix::InnerIterator it(lower, col); it; ++it) {
-        const Index row = it.row();
-        const double a = it.value();
-        if (row == col) {
-          for (Index j = 0; j < p; ++j) own[j] += a * x_col[j];
-        } else if (row > col) {
-          double* y_row = y_rows.data() + row * p;
-          const double* x_row = x_rows.data() + row * p;
-          for (Index j = 0; j < p; ++j) {
-            y_row[j] += a * x_col[j];
-            own[j] += a * x_row[j];
-          }
-        }
-      }
-      double* y_col = y_rows.data() + col * p;
-      for (Index j = 0; j < p; ++j) y_col[j] += own[j];
-    }
-    Y.middleCols(first, p) = y_rows;
-  }
-}
+// M X products: carbody::symmetric_lower_product (core/sparse_product.hpp), chunked and threaded.
 
 /// Uniform [−½, ½] entries from `generator`.
 inline void fill_random(Eigen::Ref<Eigen::MatrixXd> X, std::mt19937_64& generator) {
@@ -301,13 +258,25 @@ class Run {
   /// C V_m y = θ V_m y + U F y, so x̃ = V_m y + U (F y)/θ without a solve. Then
   /// K x̃ − ω² M x̃ = −M (C x − θ x)/θ², free of the (K − σM) amplification that the residual
   /// of x itself carries: −(K − σM)(C x − θ x)/θ.
-  Eigen::MatrixXd ritz_vectors(Index m, const Eigen::MatrixXd& Y_selected,
-                               const Eigen::VectorXd& theta_selected) const {
+  /// Formed in place in the basis storage by row chunks (as in restart()) and returned by moving
+  /// it out, shrunk to the selected columns: no second n × k matrix next to the basis (at 3.7M
+  /// DOF and 80 modes that would be 2.4 GB). The run cannot continue afterwards.
+  Eigen::MatrixXd take_ritz_vectors(Index m, const Eigen::MatrixXd& Y_selected,
+                                    const Eigen::VectorXd& theta_selected) {
+    const Index k = Y_selected.cols();
+    CARBODY_ASSERT(k <= m);
     Eigen::MatrixXd coupling = m_H.block(m, 0, m_p, m) * Y_selected;
     for (Index j = 0; j < coupling.cols(); ++j) coupling.col(j) /= theta_selected[j];
-    Eigen::MatrixXd X = m_V.leftCols(m) * Y_selected;
-    X.noalias() += m_V.middleCols(m, m_p) * coupling;
-    return X;
+    constexpr Index kChunk = 4096;
+    Eigen::MatrixXd chunk;
+    for (Index first = 0; first < m_n; first += kChunk) {
+      const Index rows = std::min(kChunk, m_n - first);
+      chunk.noalias() = m_V.block(first, 0, rows, m) * Y_selected;
+      chunk.noalias() += m_V.block(first, m, rows, m_p) * coupling;
+      m_V.block(first, 0, rows, k) = chunk;
+    }
+    m_V.conservativeResize(m_n, k);  // column-major: the first k columns stay in place
+    return std::move(m_V);
   }
 
  private:
@@ -486,7 +455,7 @@ BlockKrylovSchurResult block_krylov_schur(const Operator& inverse, const SparseM
         result.theta[static_cast<Index>(j)] = theta[converged[j]];
         Y_selected.col(static_cast<Index>(j)) = Y.col(converged[j]);
       }
-      result.vectors = run.ritz_vectors(m, Y_selected, result.theta);
+      result.vectors = run.take_ritz_vectors(m, Y_selected, result.theta);
       result.restart_seconds += block_krylov_detail::seconds_since(clock);
       return result;
     }

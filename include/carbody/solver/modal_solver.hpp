@@ -1,7 +1,9 @@
 #pragma once
 /// Band modal solver: all eigenpairs K φ = ω² M φ with ω² ≤ (2π fmax)², certified by a Sturm count.
 ///
-/// Method: Spectra SymGEigsShiftSolver (shift-invert mode) on a CHOLMOD supernodal LLᵀ of K − σM.
+/// Method: shift-invert Lanczos — a block Krylov–Schur (block_krylov_schur.hpp; ModalOptions::
+/// block_size, default) or Spectra's SymGEigsShiftSolver (block_size = 0) — on a CHOLMOD
+/// supernodal LLᵀ of K − σM.
 /// σ < 0 so that K − σM is SPD also for a free-free (singular K) model. Trap (STYLE.md): shift-invert
 /// at σ = 0 on a free model fails or invents modes.
 /// Band coverage: the number of eigenvalues below (2π fmax)² is first counted by the inertia of
@@ -51,11 +53,14 @@ struct ModalOptions {
   bool allow_slicing = true;
   /// Modes certified per slice; 0 = automatic (modal_solver.cpp, kAutoSliceModes).
   int slice_modes = 0;
-  /// Eigensolver inside a slice: 0 = Spectra's single-vector shift-invert Lanczos (one triangular
-  /// solve per step); p > 0 = block Krylov–Schur (block_krylov_schur.hpp) with p-vector block
-  /// solves, which cost several times less per vector (94k-DOF shell box, 222 modes, one shared-
-  /// machine run: 173 s against 248 s; validation/BENCHMARKS.md). Used by the sliced solver only.
+  /// Eigensolver (single shift and inside every slice): 0 = Spectra's single-vector shift-invert
+  /// Lanczos (one triangular solve per step); p > 0 = block Krylov–Schur (block_krylov_schur.hpp)
+  /// with p-vector block solves, which cost several times less per vector (94k-DOF shell box,
+  /// 222 modes, one shared-machine run: 173 s against 248 s; validation/BENCHMARKS.md).
   int block_size = 8;
+  /// Upper bound on the block Krylov basis [GB] (n × (ncv + p) doubles): at millions of DOF the
+  /// basis is sized by memory, not by 2 × the mode count (modal_solver.cpp, block_basis_columns).
+  double max_basis_gb = 4.0;
 };
 
 enum class ModalStatus {

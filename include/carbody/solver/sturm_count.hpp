@@ -43,9 +43,14 @@ public:
   MumpsShiftInvert& operator=(const MumpsShiftInvert&) = delete;
   ~MumpsShiftInvert();
 
+  /// What a factorisation is for. CountOnly: MUMPS discards the factors as it computes them
+  /// (ICNTL(31) = 1; the inertia INFOG(12) is still exact), so only the active fronts are held:
+  /// at millions of DOF the count then needs a fraction of the factor's memory, and no factor is
+  /// kept afterwards (factorized() is false, solve() is refused).
+  enum class Use { Solves, CountOnly };
   /// Factorises K − s M (releasing a previous factor first) and returns its inertia. On failure
   /// `ok` is false, the message names INFOG(1), INFOG(2), and no factor is kept.
-  SturmCountResult factorize(double shift_omega2);
+  SturmCountResult factorize(double shift_omega2, Use use = Use::Solves);
   /// Frees the factor (the ordering is kept).
   void release();
   bool factorized() const;
@@ -72,7 +77,8 @@ private:
   mutable long m_n_solves = 0;
 };
 
-/// Inertia of K − shift·M. K, M: lower triangles, same dimension.
+/// Inertia of K − shift·M (a count-only MUMPS factorisation, see MumpsShiftInvert::Use). K, M:
+/// lower triangles, same dimension.
 SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2);
 
 }  // namespace carbody

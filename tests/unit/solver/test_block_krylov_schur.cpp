@@ -1,5 +1,6 @@
 /// Block Krylov–Schur on small pencils against a dense generalized eigensolve, with the CHOLMOD
 /// (SPD shift) and MUMPS (interior shift) operators; the one-pass symmetric product kernel.
+#include <carbody/core/sparse_product.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/sturm_count.hpp>
@@ -176,11 +177,18 @@ TEST(SymmetricLowerProduct, MatchesEigenAndIgnoresTheUpperTriangle) {
   for (int columns : {1, 5, 16, 17, 40}) {
     const Eigen::MatrixXd X = Eigen::MatrixXd::Random(n, columns);
     const Eigen::MatrixXd reference = lower.selfadjointView<Eigen::Lower>() * X;
-    Eigen::MatrixXd Y(n, columns), Y_full(n, columns);
-    block_krylov_detail::symmetric_lower_product(lower, X, Y);
-    block_krylov_detail::symmetric_lower_product(full, X, Y_full);
-    EXPECT_LT((Y - reference).norm(), 1e-13 * reference.norm()) << columns << " columns";
-    EXPECT_LT((Y_full - reference).norm(), 1e-13 * reference.norm()) << columns << " columns";
+    for (int threads : {1, 2, 3}) {
+      Eigen::MatrixXd Y(n, columns), Y_full(n, columns);
+      symmetric_lower_product(lower, X, Y, threads);
+      symmetric_lower_product(full, X, Y_full, threads);
+      EXPECT_LT((Y - reference).norm(), 1e-13 * reference.norm())
+          << columns << " columns, " << threads << " threads";
+      EXPECT_LT((Y_full - reference).norm(), 1e-13 * reference.norm())
+          << columns << " columns, " << threads << " threads";
+    }
+    const Eigen::VectorXd forms = symmetric_quadratic_forms(lower, X);
+    const Eigen::VectorXd expected = X.cwiseProduct(reference).colwise().sum().transpose();
+    EXPECT_LT((forms - expected).norm(), 1e-12 * expected.norm()) << columns << " columns";
   }
 }
 

@@ -76,6 +76,36 @@ TEST(ModalSolver, FixedFreeChain1000DofBandMatchesAnalytic) {
   for (int j = 1; j < result.n_modes(); ++j) EXPECT_LE(result.omega2[j - 1], result.omega2[j]);
 }
 
+TEST(ModalSolver, EveryEigensolverAndAMemoryBoundBasisGiveTheAnalyticBand) {
+  // The single-shift band through Spectra (block_size 0) and the block Krylov–Schur with blocks
+  // of 1, 4 and 16, and with a basis capped by max_basis_gb down to its floor nev + 2p: the same
+  // 30 analytic eigenvalues, certified.
+  const int n = 1000;
+  const double k = 1e6, m = 1.0;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
+  const SparseMatrix M = test::lumped_mass(n, m);
+  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, m);
+  const double fmax = test::hz_between(analytic[29], analytic[30]);
+  struct Variant {
+    int block_size;
+    double max_basis_gb;
+  };
+  for (const Variant variant : {Variant{0, 4.0}, Variant{1, 4.0}, Variant{4, 4.0}, Variant{16, 4.0},
+                                Variant{4, 1e-9}}) {
+    ModalOptions options = quiet_options(fmax);
+    options.block_size = variant.block_size;
+    options.max_basis_gb = variant.max_basis_gb;
+    const ModalResult result = solve_modal_band(K, M, options);
+    SCOPED_TRACE("block_size " + std::to_string(variant.block_size) + ", max_basis_gb " +
+                 std::to_string(variant.max_basis_gb));
+    EXPECT_EQ(result.status, ModalStatus::Converged) << result.message;
+    EXPECT_EQ(result.sturm_count, 30);
+    expect_matches_analytic(result, analytic, 30, 1e-9, 0.0);
+    EXPECT_LT(result.max_residual, 1e-8);
+    EXPECT_LT(mass_orthonormality_error(M, result.modes), 1e-8);
+  }
+}
+
 TEST(ModalSolver, ModeShapesMatchAnalyticFixedFreeChainModes) {
   const int n = 300;
   const double k = 5e5, m = 3.0;
@@ -351,10 +381,12 @@ TEST(ModalSolver, NonConvergenceIsAStatusNotAnException) {
 
 TEST(ModalSolver, MissingCopiesWithoutRetryAreASturmMismatch) {
   // Without retries the single Lanczos run misses copies of the 20-fold eigenvalue (roundoff alone
-  // has to create them); the certificate must catch it and name both numbers.
+  // has to create them); the certificate must catch it and name both numbers. Single-vector
+  // Lanczos (block_size = 0): a block of 8 resolves copies 8 at a time.
   const TwentyFoldCluster problem;
   ModalOptions options = quiet_options(problem.fmax_hz);
   options.max_attempts = 1;
+  options.block_size = 0;
   const ModalResult result = solve_modal_band(problem.K, problem.M, options);
   if (result.status == ModalStatus::Converged) {
     GTEST_SKIP() << "this Lanczos run resolved all 40 copies at once: no mismatch to report";
