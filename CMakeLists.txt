@@ -84,6 +84,7 @@ add_library(carbody_io
   src/io/deck_common.cpp
   src/io/bdf_reader.cpp
   src/io/inp_reader.cpp
+  src/io/inp_writer.cpp
 )
 add_library(carbody::io ALIAS carbody_io)
 target_link_libraries(carbody_io PUBLIC carbody_core carbody_solver carbody_quality
@@ -132,7 +133,7 @@ add_library(carbody::ride ALIAS carbody_ride)
 target_link_libraries(carbody_ride PUBLIC carbody_dva carbody_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json carbody_warnings)
 
 # --- pipeline + CLI --------------------------------------------------------------------------------
-add_library(carbody_pipeline src/pipeline/solve_pipeline.cpp src/pipeline/fe_dva.cpp)
+add_library(carbody_pipeline src/pipeline/solve_pipeline.cpp src/pipeline/fe_dva.cpp src/pipeline/export_pipeline.cpp)
 add_library(carbody::pipeline ALIAS carbody_pipeline)
 target_link_libraries(carbody_pipeline PUBLIC carbody_io carbody_solver carbody_quality carbody_dva carbody_reduction carbody_ride
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json carbody_warnings)

@@ -2,6 +2,7 @@
 // (0 ok, 2 bad input, 3 numerical failure).
 #include <carbody/core/error.hpp>
 #include <carbody/dva/dva_pipeline.hpp>
+#include <carbody/pipeline/export_pipeline.hpp>
 #include <carbody/pipeline/fe_dva.hpp>
 #include <carbody/mesh/coach_generator.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
@@ -28,6 +29,23 @@ int main(int argc, char** argv) {
   CLI::Option* fmax_option = solve_command->add_option("--fmax", fmax, "band upper limit [Hz] (overrides analysis.fmax)");
   CLI::Option* max_modes_option = solve_command->add_option("--max-modes", max_modes, "safety cap on the number of modes");
   solve_command->add_flag("-q,--quiet", solve.quiet, "no progress and no table");
+
+  carbody::ExportOptions export_options;
+  double export_fmax = 0.0;
+  int export_modes = 0;
+  CLI::App* export_command = app.add_subcommand(
+      "export", "write the model as a CalculiX deck (.inp) that ccx and carbody both solve; approximations on stderr");
+  export_command->add_option("model", export_options.model_path, "model file (.yaml, .inp, .bdf/.nas/.dat)")->required();
+  export_command->add_option("--format", export_options.format, "deck format")->check(CLI::IsMember({"inp"}))->capture_default_str();
+  export_command->add_option("--out", export_options.out_path, "deck to write (FILE.inp)")->required();
+  CLI::Option* export_fmax_option =
+      export_command->add_option("--fmax", export_fmax, "band [Hz]: without --modes the deck asks for the Sturm count below it");
+  CLI::Option* export_modes_option =
+      export_command->add_option("--modes", export_modes, "*FREQUENCY number of modes (default: all below --fmax, else analysis.max_modes)");
+  export_command->add_option("--units", export_options.units, "unit system of a .inp/.bdf input deck")
+      ->check(CLI::IsMember({"SI", "mm-t-s", "in-lbf-s"}, CLI::ignore_case))
+      ->default_val("SI");
+  export_command->add_flag("-q,--quiet", export_options.quiet, "approximation notes only");
 
   carbody::QualityOptions quality;
   CLI::App* quality_command = app.add_subcommand("quality", "mesh-quality report (ANSYS, Verdict and Nastran metrics)");
@@ -105,6 +123,12 @@ int main(int argc, char** argv) {
     if (*fmax_option) solve.fmax_hz = fmax;
     if (*max_modes_option) solve.max_modes = max_modes;
     if (*solve_command) return carbody::run_solve(solve);
+    if (*export_command) {
+      if (*export_fmax_option) export_options.fmax_hz = export_fmax;
+      if (*export_modes_option) export_options.n_modes = export_modes;
+      for (int i = 0; i < argc; ++i) export_options.command += (i ? " " : "") + std::string(argv[i]);
+      return carbody::run_export(export_options);
+    }
     if (*quality_command) return carbody::run_quality(quality);
     if (*dva_command) return carbody::dva::run_dva_job(dva);
     if (*ride_command) return carbody::ride::run_ride(ride);

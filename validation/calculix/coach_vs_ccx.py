@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""carbody against CalculiX 2.20 on the SAME deck of the ICF coach (issue 8): time, memory and
+frequencies of both codes on one mesh.
+
+Steps (every command is echoed to stderr):
+  1. carbody mesh coach --size H --out DIR                  -> DIR/coach.yaml (free-free coach)
+  2. carbody export DIR/coach.yaml --format inp --out DIR/coach.inp --modes 1
+         (the deck; approximations on stderr and as ** comments, include/carbody/io/inp_writer.hpp)
+  3. carbody solve DIR/coach.inp --fmax F --max-modes 100000 --out DIR/carbody   (timed)
+         N = sturm_count of DIR/carbody/summary.json: every mode of the deck below F, rigid included
+  4. carbody export ... --modes N      (the same deck, *FREQUENCY N)
+  5. ccx -i coach (in DIR, timed)      -> DIR/coach.dat, eigenvalue table parsed as in run.sh
+Both timed runs go through `/usr/bin/time -v` (wall clock, peak RSS) with the same thread count:
+OMP_NUM_THREADS and OPENBLAS_NUM_THREADS for both; for ccx also CCX_NPROC_STIFFNESS,
+CCX_NPROC_EQUATION_SOLVER, CCX_NPROC_RESULTS and NUMBER_OF_CPUS (the thread variables the
+ccx 2.20 binary reads: `strings /usr/bin/ccx | grep -E 'CCX_NPROC|OMP_|NUMBER_OF_CPUS'`; the
+Debian build factorises with SPOOLES).
+
+Modes are compared by order after the rigid modes of both codes (carbody's rigid_modes.expected,
+6 for the free-free coach; CalculiX returns them too, near 0 Hz): f_ccx against f_carbody,
+difference = (f_carbody - f_ccx) / f_ccx. Prints a Markdown table; exit 1 when a flexible mode
+differs by more than --tolerance (default 1 %).
+
+usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--carbody build/carbody] [--fmax 25]
+       [--threads 2] [--work DIR] [--tolerance 0.01]
+"""
+import argparse
+import json
+import os
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+
+
+def run(command, cwd=None, env=None, timed=None):
+    """Runs `command` (list); with `timed` = path, under /usr/bin/time -v writing to that path."""
+    if timed:
+        command = ["/usr/bin/time", "-v", "-o", timed] + command
+    print("+ " + " ".join(shlex.quote(c) for c in command), file=sys.stderr, flush=True)
+    result = subprocess.run(command, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if result.returncode != 0:
+        sys.stderr.write(result.stdout[-4000:] + result.stderr[-4000:])
+        sys.exit(f"coach_vs_ccx: command failed with exit code {result.returncode}")
+    return result
+
+
+def time_report(path):
+    """(wall seconds, peak RSS bytes) from a `/usr/bin/time -v` report."""
+    text = open(path).read()
+    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (\S+)", text).group(1)
+    seconds = 0.0
+    for part in wall.split(":"):
+        seconds = 60.0 * seconds + float(part)
+    rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", text).group(1))
+    return seconds, 1024.0 * rss_kb
+
+
+def ccx_frequencies(path):
+    """Cycles/time column of the last EIGENVALUE OUTPUT table of a ccx .dat file (as run.sh)."""
+    lines = open(path).read().splitlines()
+    starts = [i for i, l in enumerate(lines) if "E I G E N V A L U E   O U T P U T" in l]
+    if not starts:
+        sys.exit(f"coach_vs_ccx: no eigenvalue table in {path}")
+    values = []
+    for line in lines[starts[-1] + 1:]:
+        fields = line.split()
+        if len(fields) == 5 and re.fullmatch(r"\d+", fields[0]):
+            values.append(float(fields[3]))
+        elif values and not line.strip():
+            break
+    return values
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--size", type=float, required=True, help="coach element size h [m]")
+    parser.add_argument("--carbody", default=os.path.join(ROOT, "build", "carbody"))
+    parser.add_argument("--params", default=os.path.join(ROOT, "meshes", "icf_coach", "coach_params.yaml"))
+    parser.add_argument("--fmax", type=float, default=25.0, help="band [Hz] (default 25)")
+    parser.add_argument("--threads", type=int, default=2, help="threads for both codes (default 2)")
+    parser.add_argument("--work", help="work directory (kept; default: a new temporary directory)")
+    parser.add_argument("--tolerance", type=float, default=0.01, help="relative, flexible modes (default 0.01)")
+    args = parser.parse_args()
+
+    work = os.path.abspath(args.work or tempfile.mkdtemp(prefix=f"coach_vs_ccx_{args.size:g}_"))
+    os.makedirs(work, exist_ok=True)
+    carbody = os.path.abspath(args.carbody)
+    deck = os.path.join(work, "coach.inp")
+    threads = str(args.threads)
+    env = dict(os.environ, OMP_NUM_THREADS=threads, OPENBLAS_NUM_THREADS=threads)
+    ccx_env = dict(env, CCX_NPROC_STIFFNESS=threads, CCX_NPROC_EQUATION_SOLVER=threads, CCX_NPROC_RESULTS=threads,
+                   NUMBER_OF_CPUS=threads)
+    load_before = os.getloadavg()
+
+    run([carbody, "mesh", "coach", "--params", os.path.abspath(args.params), "--size", f"{args.size:g}", "--out", work],
+        cwd=ROOT)
+    export = [carbody, "export", os.path.join(work, "coach.yaml"), "--format", "inp", "--out", deck, "-q"]
+    notes = run(export + ["--modes", "1"]).stderr
+    run([carbody, "solve", deck, "--fmax", f"{args.fmax:g}", "--max-modes", "100000", "--out",
+         os.path.join(work, "carbody"), "-q"], env=env, timed=os.path.join(work, "carbody.time"))
+    summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
+    n_modes = int(summary["sturm_count"])
+    run(export + ["--modes", str(n_modes)])
+    run(["ccx", "-i", "coach"], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
+    load_after = os.getloadavg()
+
+    f_carbody = summary["frequencies_hz"]
+    f_ccx = ccx_frequencies(os.path.join(work, "coach.dat"))
+    n_rigid = int(summary["rigid_modes"]["expected"])
+    carbody_wall, carbody_rss = time_report(os.path.join(work, "carbody.time"))
+    ccx_wall, ccx_rss = time_report(os.path.join(work, "ccx.time"))
+    version = subprocess.run(["ccx", "-v"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
+    version = next((l.strip() for l in version.splitlines() if "ersion" in l), "ccx")
+
+    print(f"## ICF coach h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
+    print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; "
+          f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
+    print(f"- CalculiX: {version}; threads {threads} for both codes")
+    print(f"- machine load (1/5/15 min) before {load_before[0]:.2f}/{load_before[1]:.2f}/{load_before[2]:.2f}, "
+          f"after {load_after[0]:.2f}/{load_after[1]:.2f}/{load_after[2]:.2f} on {os.cpu_count()} cores")
+    approximations = [l.split("approximation: ", 1)[1] for l in notes.splitlines() if "approximation: " in l]
+    print(f"- export approximations ({len(approximations)}): both codes solve the deck as written")
+    for note in approximations:
+        print(f"  - {note}")
+    print()
+    print("| code | wall [s] | peak RSS [MB] |")
+    print("|---|---:|---:|")
+    print(f"| carbody solve | {carbody_wall:.2f} | {carbody_rss / 1e6:.0f} |")
+    print(f"| ccx | {ccx_wall:.2f} | {ccx_rss / 1e6:.0f} |")
+    print(f"\nspeed-up (ccx wall / carbody wall): {ccx_wall / carbody_wall:.2f}; "
+          f"memory ratio (ccx / carbody): {ccx_rss / carbody_rss:.2f}\n")
+
+    print(f"rigid modes: carbody {', '.join(f'{f:.2e}' for f in f_carbody[:n_rigid])} Hz; "
+          f"ccx {', '.join(f'{f:.2e}' for f in f_ccx[:n_rigid])} Hz\n")
+    print("| mode | f_carbody [Hz] | f_ccx [Hz] | difference |")
+    print("|---:|---:|---:|---:|")
+    flexible_carbody, flexible_ccx = f_carbody[n_rigid:], f_ccx[n_rigid:]
+    n = min(len(flexible_carbody), len(flexible_ccx))
+    worst = 0.0
+    for i in range(n):
+        difference = (flexible_carbody[i] - flexible_ccx[i]) / flexible_ccx[i]
+        worst = max(worst, abs(difference))
+        print(f"| {n_rigid + i + 1} | {flexible_carbody[i]:.4f} | {flexible_ccx[i]:.4f} | {100 * difference:+.3f} % |")
+    print(f"\n{n} flexible modes compared (carbody {len(f_carbody)} modes, ccx {len(f_ccx)}); "
+          f"largest difference {100 * worst:.3f} % (tolerance {100 * args.tolerance:g} %); work directory {work}")
+    return 0 if n > 0 and worst <= args.tolerance else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
