@@ -46,6 +46,7 @@ carbody_add_gtest(test_pipeline LABEL regression
     regression/test_vtk_output.cpp
     regression/test_bdf_reader.cpp
     regression/test_inp_reader.cpp
+    regression/test_inp_writer.cpp
     regression/test_reduction.cpp
   LIBS carbody::pipeline VTK::IOXML)
 add_dependencies(test_pipeline carbody)

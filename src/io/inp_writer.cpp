@@ -45,21 +45,25 @@ void write_id_lines(std::ostream& out, const std::vector<long>& ids) {
   }
 }
 
-/// Rectangle a (local y) × b (local z) with the beam's A and Iy, and the constants carbody's
-/// reader derives from it (inp_reader.cpp: Roark's J, Cowper's shear factor).
+/// The rectangle a (local y) × b (local z) with the beam's radii of gyration, b = √(12 Iy/A),
+/// a = √(12 Iz/A), and the modulus and density that give back EA, EIy, EIz and the mass per length:
+/// E' = E A/(ab), ρ' = (ρA + m_ns)/(ab). J, shear areas: those carbody's reader derives from RECT
+/// (inp_reader.cpp: Roark's J, Cowper's shear factor), with G' = E'/(2(1 + ν)).
 struct EquivalentRect {
-  double a = 0.0, b = 0.0, Iz = 0.0, J = 0.0, shear_area = 0.0;
+  double a = 0.0, b = 0.0, E = 0.0, rho = 0.0, J = 0.0, shear_area = 0.0;
 };
 
 EquivalentRect equivalent_rect(const BeamSection& section) {
   EquivalentRect rect;
   rect.b = std::sqrt(12.0 * section.Iy / section.area);
-  rect.a = section.area / rect.b;
-  rect.Iz = rect.b * rect.a * rect.a * rect.a / 12.0;
+  rect.a = std::sqrt(12.0 * section.Iz / section.area);
+  const double area = rect.a * rect.b;
+  rect.E = section.material.E * section.area / area;
+  rect.rho = (section.material.rho * section.area + section.nonstructural_mass) / area;
   const double longer = std::max(rect.a, rect.b), shorter = std::min(rect.a, rect.b), ratio = shorter / longer;
   rect.J = longer * shorter * shorter * shorter * (1.0 / 3.0 - 0.21 * ratio * (1.0 - std::pow(ratio, 4) / 12.0));
   const double nu = section.material.nu;
-  rect.shear_area = 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu) * section.area;
+  rect.shear_area = 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu) * area;
   return rect;
 }
 
@@ -265,27 +269,23 @@ private:
       }
       const BeamSection& s = beam.section;
       const EquivalentRect rect = equivalent_rect(s);
-      const bool exact_rect = !differs(rect.Iz, s.Iz) && !differs(rect.J, s.J) && !differs(rect.shear_area, s.shear_area_y) &&
-                              !differs(rect.shear_area, s.shear_area_z);
-      if (!exact_rect) {
-        std::ostringstream note;
-        note << "beam group " << beam.group_name << ": section (A, Iy, Iz, J) written as SECTION=RECT " << num(rect.a)
-             << " (n1, local y) x " << num(rect.b) << " m (local z), same A and Iy (ccx 2.20 has no GENERAL section "
-             << "for B31): Iz " << percent(rect.Iz, s.Iz) << ", J " << percent(rect.J, s.J)
-             << ", shear areas Cowper's RECT (were " << (s.shear_area_y > 0.0 || s.shear_area_z > 0.0 ? "given" : "rigid, Euler-Bernoulli")
-             << ")";
-        m_notes.push_back(note.str());
-      }
       IsotropicMaterial properties = s.material;
+      properties.E = rect.E;
+      properties.rho = rect.rho;
       std::string material_name = beam.material_name;
-      if (s.nonstructural_mass > 0.0) {
-        properties.rho = s.material.rho + s.nonstructural_mass / s.area;
-        material_name += "_NSM_" + beam.group_name;
+      if (differs(rect.E, s.material.E) || differs(rect.rho, s.material.rho)) material_name += "_" + beam.group_name;
+      // Torsion: G'J' against GJ; shear: Cowper's rectangle against the given areas (0 = rigid).
+      const double torsion_ratio = rect.E * rect.J / (s.material.E * s.J);
+      const bool same_shear = !differs(rect.shear_area, s.shear_area_y) && !differs(rect.shear_area, s.shear_area_z);
+      const bool same_rotary = s.nonstructural_mass == 0.0 && !differs(rect.rho * rect.a * rect.b, s.material.rho * s.area);
+      if (differs(torsion_ratio, 1.0) || !same_shear || !same_rotary) {
         std::ostringstream note;
-        note << "beam group " << beam.group_name << ": nonstructural mass " << s.nonstructural_mass
-             << " kg/m carried by the density rho_eff = rho + m_ns/A = " << properties.rho << " kg/m^3 (was "
-             << s.material.rho << "): same mass per length, section rotary/torsional inertia x"
-             << properties.rho / std::max(s.material.rho, 1e-300);
+        note << "beam group " << beam.group_name << ": general section written as SECTION=RECT " << rect.a << " (n1, local y) x "
+             << rect.b << " m (local z) with E' = " << rect.E << " Pa, rho' = " << rect.rho
+             << " kg/m^3 (ccx 2.20 has no GENERAL section for B31): EA, EIy, EIz and mass per length exact (nonstructural "
+             << s.nonstructural_mass << " kg/m in rho'); GJ " << percent(torsion_ratio, 1.0) << ", section rotary inertia x"
+             << rect.rho * rect.a * rect.b / (s.material.rho * s.area) << ", shear areas Cowper's rectangle (were "
+             << (s.shear_area_y > 0.0 || s.shear_area_z > 0.0 ? "given" : "rigid, Euler-Bernoulli") << ")";
         m_notes.push_back(note.str());
       }
       const std::string mat = material(material_name, properties);

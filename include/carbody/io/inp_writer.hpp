@@ -8,18 +8,22 @@
 ///  - nodes → *NODE with their ids (NSET=NALL); shell cells → S4 (Quad4) / S3 (Tri3), beam cells →
 ///    B31, numbered 1..n_cells in mesh order; one ELSET and one *SHELL SECTION / *BEAM SECTION per
 ///    property (per orientation for beams); *MATERIAL + *ELASTIC + *DENSITY per distinct material.
-///  - shell section: thickness, OFFSET = −offset/thickness: exact.
+///  - shell section: thickness, OFFSET = −offset/thickness: exact. (A Model shell has one thickness
+///    and no nonstructural mass: the coach generator already folds a region's bending thickness and
+///    smeared mass into an equivalent plate t, E_eq, ρ_eq, mesh/coach_generator.hpp, which the deck
+///    carries unchanged.)
 ///  - beam section: CalculiX 2.20 expands B31 into bricks and needs a RECT/CIRC/PIPE/BOX/I shape;
 ///    SECTION=GENERAL is accepted only for U1 elements, which do not run in *FREQUENCY (tried:
-///    "e_c3d_u1: no dynamic or buckling calculation"). The section is therefore written as the
-///    rectangle with the same A and Iy: b (along local z, n2) = √(12 Iy / A), a (local y, n1) = A / b;
-///    Iz, J and the shear areas become those of the rectangle (carbody re-reads RECT with Cowper's
-///    shear factor). APPROXIMATION unless the section already is that rectangle. n1 = the beam's
-///    orientation vector v (the same local frame). Rigid end offsets and pin releases cannot be
-///    written: InputError.
-///  - beam nonstructural mass m_ns [kg/m] → density ρ_eff = ρ + m_ns/A (a material per beam group):
-///    exact translational mass, but the section's rotary and torsional inertia grow by ρ_eff/ρ:
-///    APPROXIMATION.
+///    "e_c3d_u1: no dynamic or buckling calculation"). The section is written as the rectangle with
+///    the beam's radii of gyration, b (local z, n2) = √(12 Iy/A), a (local y, n1) = √(12 Iz/A), and a
+///    material of its own with E' = E A/(ab) and ρ' = (ρA + m_ns)/(ab), so that EA, EIy, EIz and the
+///    mass per length (nonstructural mass included) are EXACT. What is not: GJ becomes G'J_rect
+///    (ν kept; a solid rectangle is far stiffer in torsion than an open profile), the shear areas
+///    Cowper's rectangle (carbody re-reads RECT as a Timoshenko beam; a GENERAL section was
+///    shear-rigid), and the section's rotary inertia ρ'I = (ρA + m_ns) I/A: APPROXIMATION, with the
+///    GJ ratio in the note, unless the section already is that rectangle (then exact).
+///    n1 = the beam's orientation vector v (the same local frame). Rigid end offsets and pin
+///    releases cannot be written: InputError.
 ///  - point masses (merged per node: mass, centre of gravity, inertia tensor): CalculiX 2.20 has no
 ///    ROTARYI element ("ROTARYI is an unknown element type"), so a mass with inertia or an offset is
 ///    written EXACTLY as 6 MASS elements of m/6 at c ± a_k e_k, where c is the centre of gravity,
