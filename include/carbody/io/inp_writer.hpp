@@ -45,7 +45,10 @@
 ///    fitted rotation times the arm from the weighted centroid. The reference node is therefore
 ///    written AT the weighted centroid, together with every element-free node coincident with it
 ///    (the other end of a zero-length mount spring), so that both codes solve the same deck:
-///    APPROXIMATION when it moves (the note gives the largest move).
+///    APPROXIMATION when it moves (the note gives the largest move). ccx makes the FIRST listed
+///    coupling node the dependent term of its equations ("dof 1 of node … is already used" when two
+///    couplings start with the same node), so each coupling starts with a node of positive weight
+///    that no other constraint (RBE2 slave, support, earlier coupling) uses.
 ///  - supports → *BOUNDARY (node, first, last DOF) on an NSET per support.
 ///  - *STEP / *FREQUENCY with n_modes and no upper frequency (ccx would drop the modes above it,
 ///    so a slightly stiffer ccx mesh would lose its last modes); solve with `--fmax` in carbody.
