@@ -3,7 +3,8 @@
 frequencies of both codes on one mesh.
 
 Steps (every command is echoed to stderr):
-  1. carbody mesh coach --size H --out DIR                  -> DIR/coach.yaml (free-free coach)
+  1. carbody mesh coach --size H --out DIR                  -> DIR/coach.yaml (free-free coach;
+         --suspended: DIR/coach_suspended.yaml, on its secondary suspension springs)
   2. carbody export DIR/coach.yaml --format inp --out DIR/coach.inp --modes 1
          (the deck; approximations on stderr and as ** comments, include/carbody/io/inp_writer.hpp)
   3. carbody solve DIR/coach.inp --fmax F --max-modes 100000 --out DIR/carbody   (timed)
@@ -22,7 +23,7 @@ difference = (f_carbody - f_ccx) / f_ccx. Prints a Markdown table; exit 1 when a
 differs by more than --tolerance (default 1 %).
 
 usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--carbody build/carbody] [--fmax 25]
-       [--threads 2] [--work DIR] [--tolerance 0.01]
+       [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended]
 """
 import argparse
 import json
@@ -85,6 +86,8 @@ def main():
     parser.add_argument("--threads", type=int, default=2, help="threads for both codes (default 2)")
     parser.add_argument("--work", help="work directory (kept; default: a new temporary directory)")
     parser.add_argument("--tolerance", type=float, default=0.01, help="relative, flexible modes (default 0.01)")
+    parser.add_argument("--suspended", action="store_true",
+                        help="the coach on its secondary suspension (coach_suspended.yaml: springs to ground, no rigid modes)")
     args = parser.parse_args()
 
     work = os.path.abspath(args.work or tempfile.mkdtemp(prefix=f"coach_vs_ccx_{args.size:g}_"))
@@ -99,7 +102,8 @@ def main():
 
     run([carbody, "mesh", "coach", "--params", os.path.abspath(args.params), "--size", f"{args.size:g}", "--out", work],
         cwd=ROOT)
-    export = [carbody, "export", os.path.join(work, "coach.yaml"), "--format", "inp", "--out", deck, "-q"]
+    model = "coach_suspended.yaml" if args.suspended else "coach.yaml"
+    export = [carbody, "export", os.path.join(work, model), "--format", "inp", "--out", deck, "-q"]
     notes = run(export + ["--modes", "1"]).stderr
     run([carbody, "solve", deck, "--fmax", f"{args.fmax:g}", "--max-modes", "100000", "--out",
          os.path.join(work, "carbody"), "-q"], env=env, timed=os.path.join(work, "carbody.time"))
@@ -117,7 +121,7 @@ def main():
     version = subprocess.run(["ccx", "-v"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
     version = next((l.strip() for l in version.splitlines() if "ersion" in l), "ccx")
 
-    print(f"## ICF coach h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
+    print(f"## ICF coach ({model}) h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
     print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; "
           f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
     print(f"- CalculiX: {version}; threads {threads} for both codes")
@@ -135,8 +139,9 @@ def main():
     print(f"\nspeed-up (ccx wall / carbody wall): {ccx_wall / carbody_wall:.2f}; "
           f"memory ratio (ccx / carbody): {ccx_rss / carbody_rss:.2f}\n")
 
-    print(f"rigid modes: carbody {', '.join(f'{f:.2e}' for f in f_carbody[:n_rigid])} Hz; "
-          f"ccx {', '.join(f'{f:.2e}' for f in f_ccx[:n_rigid])} Hz\n")
+    if n_rigid:
+        print(f"rigid modes: carbody {', '.join(f'{f:.2e}' for f in f_carbody[:n_rigid])} Hz; "
+              f"ccx {', '.join(f'{f:.2e}' for f in f_ccx[:n_rigid])} Hz\n")
     print("| mode | f_carbody [Hz] | f_ccx [Hz] | difference |")
     print("|---:|---:|---:|---:|")
     flexible_carbody, flexible_ccx = f_carbody[n_rigid:], f_ccx[n_rigid:]
