@@ -12,9 +12,10 @@
 ///    and no nonstructural mass: the coach generator already folds a region's bending thickness and
 ///    smeared mass into an equivalent plate t, E_eq, ρ_eq, mesh/coach_generator.hpp, which the deck
 ///    carries unchanged.)
-///  - beam section: CalculiX 2.20 expands B31 into bricks and needs a RECT/CIRC/PIPE/BOX/I shape;
-///    SECTION=GENERAL is accepted only for U1 elements, which do not run in *FREQUENCY (tried:
-///    "e_c3d_u1: no dynamic or buckling calculation"). The section is written as the rectangle with
+///  - beam section: CalculiX 2.20 expands B31 into bricks and takes only SECTION=RECT for it (tried
+///    on a cantilever: BOX and PIPE "can only be used for B32R elements", CIRC "use quadratic
+///    elements", I "unknown section", GENERAL "can only be used for U1 elements", and U1 stops in
+///    *FREQUENCY: "e_c3d_u1: no dynamic or buckling calculation"). The section is written as the rectangle with
 ///    the beam's radii of gyration, b (local z, n2) = √(12 Iy/A), a (local y, n1) = √(12 Iz/A), and a
 ///    material of its own with E' = E A/(ab) and ρ' = (ρA + m_ns)/(ab), so that EA, EIy, EIz and the
 ///    mass per length (nonstructural mass included) are EXACT. What is not: GJ becomes G'J_rect
