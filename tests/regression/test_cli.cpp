@@ -121,3 +121,34 @@ TEST(Cli, QualityWritesTheReportAndSolveWritesItToo) {
   const CliRun missing = run_carbody("quality " + dir + "/nothere.msh");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
 }
+
+TEST(Cli, ExportWritesADeckAskingForEveryModeOfTheBand) {
+  // Free-free beam with a general section: CalculiX needs the equivalent rectangle (a note), and
+  // *FREQUENCY asks for the Sturm count of the exported model below --fmax, which a solve of the
+  // deck confirms.
+  const std::string dir = make_case("cli_export", kModel);
+  const CliRun run = run_carbody("export " + dir + "/model.yaml --format inp --out " + dir + "/model.inp --fmax 10");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("approximation: beam group beam: general section written as SECTION=RECT"), std::string::npos)
+      << run.output;
+  std::ifstream deck(dir + "/model.inp");
+  std::string line, previous;
+  int n_modes = -1;
+  while (std::getline(deck, line)) {
+    if (previous == "*FREQUENCY") n_modes = std::stoi(line);
+    previous = line;
+  }
+  const CliRun solve = run_carbody("solve " + dir + "/model.inp --fmax 10 --out " + dir + "/out -q");
+  ASSERT_EQ(solve.exit_code, 0) << solve.output;
+  std::ifstream summary(dir + "/out/summary.json");
+  std::stringstream text;
+  text << summary.rdbuf();
+  const std::string json = text.str();
+  const std::size_t at = json.find("\"sturm_count\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(n_modes, std::stoi(json.substr(at + 15)));
+  EXPECT_GT(n_modes, 6);  // the 6 rigid modes and some bending modes
+
+  EXPECT_EQ(run_carbody("export " + dir + "/model.yaml --format inp").exit_code, 2);  // --out missing
+  EXPECT_EQ(run_carbody("export " + dir + "/model.yaml --format bdf --out x.bdf").exit_code, 2);
+}
