@@ -110,7 +110,9 @@ def main():
     summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
     n_modes = int(summary["sturm_count"])
     run(export + ["--modes", str(n_modes)])
-    run(["ccx", "-i", "coach"], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
+    ccx_run = run(["ccx", "-i", "coach"], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
+    open(os.path.join(work, "ccx.log"), "w").write(ccx_run.stdout + ccx_run.stderr)
+    ccx_threads = sorted({l.strip() for l in ccx_run.stdout.splitlines() if "cpu(s)" in l})
     load_after = os.getloadavg()
 
     f_carbody = summary["frequencies_hz"]
@@ -124,7 +126,7 @@ def main():
     print(f"## ICF coach ({model}) h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
     print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; "
           f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
-    print(f"- CalculiX: {version}; threads {threads} for both codes")
+    print(f"- CalculiX: {version}; threads {threads} for both codes (ccx: {'; '.join(ccx_threads)})")
     print(f"- machine load (1/5/15 min) before {load_before[0]:.2f}/{load_before[1]:.2f}/{load_before[2]:.2f}, "
           f"after {load_after[0]:.2f}/{load_after[1]:.2f}/{load_after[2]:.2f} on {os.cpu_count()} cores")
     approximations = [l.split("approximation: ", 1)[1] for l in notes.splitlines() if "approximation: " in l]
