@@ -4,7 +4,9 @@
 
 A cantilever steel plate 0.6 x 0.3 m, t = 5 mm (E = 2.1e11 Pa, nu = 0.3, rho = 7850 kg/m^3),
 clamped at x = 0, meshed nx x ny S4; with a RECT 0.02 (n1 = z) x 0.04 m B31 beam along the edge
-y = 0 sharing the edge nodes; and the beam alone. Each deck is solved by ccx and by
+y = 0 sharing the edge nodes; the beam alone; and a narrow strip 0.6 x 0.04 m with the beam on its
+centre line, whose first bending mode is the Euler-Bernoulli composite cantilever (an analytic
+reference for the junction). Each deck is solved by ccx and by
 `carbody solve DECK.inp`; prints per deck the first 10 frequencies of both and their difference
 (carbody - ccx) / ccx.
 
@@ -12,6 +14,7 @@ usage: validation/calculix/junction_study.py [--carbody build/carbody] [--work D
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -50,8 +53,26 @@ def step(n_modes):
     return ["*BOUNDARY", "CLAMP, 1, 6", "*STEP", "*FREQUENCY", str(n_modes), "*END STEP"]
 
 
+def strip_with_beam(nx=24):
+    """A plate strip 0.6 x 0.04 m (nx x 2 S4) with the beam on its centre line y = 0.02."""
+    lines = plate(nx, 2, 0.6, 0.04)
+    centre = nx + 1  # first node of row 1
+    lines += ["*ELEMENT, TYPE=B31, ELSET=BEAM"] + [f"{100000 + i}, {centre + i + 1}, {centre + i + 2}" for i in range(nx)]
+    return lines + ["*BEAM SECTION, ELSET=BEAM, MATERIAL=STEEL, SECTION=RECT", "0.02, 0.04", "0., 0., 1."] + step(6)
+
+
+def strip_analytic():
+    """Euler-Bernoulli cantilever of the strip + beam: f1 = (1.8751^2 / 2 pi) sqrt(EI / (m L^4)),
+    EI = E (I_beam + I_strip), m = rho (A_beam + A_strip) [Hz]."""
+    E, L, rho = 2.1e11, 0.6, 7850.0
+    EI = E * (0.04 * 0.02 ** 3 / 12 + 0.04 * 0.005 ** 3 / 12)
+    m = rho * (0.02 * 0.04 + 0.04 * 0.005)
+    return 1.875104 ** 2 / (2 * math.pi) * math.sqrt(EI / (m * L ** 4))
+
+
 def decks():
     yield "plate alone, 24 x 12 S4", plate(24, 12) + step(10)
+    yield f"strip 0.6 x 0.04 m + centre beam, 24 x 2 (Euler-Bernoulli f1 = {strip_analytic():.2f} Hz)", strip_with_beam()
     nodes = ["*NODE, NSET=NALL"] + [f"{i + 1}, {0.6 * i / 24:.9g}, 0, 0" for i in range(25)]
     yield "beam alone, 24 B31", nodes + edge_beam(24) + MATERIAL + ["*NSET, NSET=CLAMP", "1"] + step(6)
     for nx, ny in [(12, 6), (24, 12), (48, 24)]:
