@@ -72,6 +72,7 @@ def strip_analytic():
 
 def decks():
     yield "plate alone, 24 x 12 S4", plate(24, 12) + step(10)
+    yield "strip 0.6 x 0.04 m alone, 24 x 2 S4 (Euler-Bernoulli f1 = 11.60 Hz)", plate(24, 2, 0.6, 0.04) + step(6)
     yield f"strip 0.6 x 0.04 m + centre beam, 24 x 2 (Euler-Bernoulli f1 = {strip_analytic():.2f} Hz)", strip_with_beam()
     nodes = ["*NODE, NSET=NALL"] + [f"{i + 1}, {0.6 * i / 24:.9g}, 0, 0" for i in range(25)]
     yield "beam alone, 24 B31", nodes + edge_beam(24) + MATERIAL + ["*NSET, NSET=CLAMP", "1"] + step(6)
