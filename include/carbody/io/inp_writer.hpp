@@ -15,8 +15,8 @@
 ///  - beam section: CalculiX 2.20 expands B31 into bricks and takes only SECTION=RECT for it (tried
 ///    on a cantilever: BOX and PIPE "can only be used for B32R elements", CIRC "use quadratic
 ///    elements", I "unknown section", GENERAL "can only be used for U1 elements", and U1 stops in
-///    *FREQUENCY: "e_c3d_u1: no dynamic or buckling calculation"). The section is written as the rectangle with
-///    the beam's radii of gyration, b (local z, n2) = √(12 Iy/A), a (local y, n1) = √(12 Iz/A), and a
+///    *FREQUENCY: "e_c3d_u1: no dynamic or buckling calculation"). The section is written as the
+///    rectangle with the beam's radii of gyration, b (local z, n2) = √(12 Iy/A), a (local y, n1) = √(12 Iz/A), and a
 ///    material of its own with E' = E A/(ab) and ρ' = (ρA + m_ns)/(ab), so that EA, EIy, EIz and the
 ///    mass per length (nonstructural mass included) are EXACT. What is not: GJ becomes G'J_rect
 ///    (ν kept; a solid rectangle is far stiffer in torsion than an open profile), the shear areas
@@ -54,6 +54,10 @@
 ///  - *STEP / *FREQUENCY with n_modes and no upper frequency (ccx would drop the modes above it,
 ///    so a slightly stiffer ccx mesh would lose its last modes); solve with `--fmax` in carbody.
 /// Mass: the deck is consistent mass (CalculiX's only scheme); a lumped model gets a note.
+/// Numbers: 14 significant digits (relative rounding 5e-15): ccx reads at most 20 characters per
+/// field, so 17 digits with an exponent would be cut.
+/// Limitation of the comparison, not of the deck: ccx 2.20's B31–shell junction is stiffer than
+/// beam theory (validation/README.md, "CalculiX cross-check of the coach").
 /// Every approximation is returned as a note and written as a `**` comment at the top.
 #include <carbody/model/model.hpp>
 
