@@ -259,3 +259,28 @@ TEST(InpWriter, WhatCalculixCannotTakeIsAnInputError) {
     EXPECT_NE(std::string(error.what()).find("spring mount_1 has local axes"), std::string::npos) << error.what();
   }
 }
+
+TEST(InpWriter, InertiaOnAShellNodeGetsItsOwnRigidBody) {
+  // A mass with inertia straight on a plate node: the node joins a new *RIGID BODY with the six
+  // masses (a shell node as REF NODE would clash with its own rotations in ccx); still exact.
+  Model original = make_model(false);
+  PointMass on_plate;
+  on_plate.name = "on_plate";
+  on_plate.node = plate_node(3, 2);
+  on_plate.mass = 1.2;
+  on_plate.inertia = Vec3(0.004, 0.006, 0.008).asDiagonal();
+  original.point_masses.push_back(on_plate);
+  validate(original);
+  const Exported exported = export_and_read(original, "shell_node_inertia");
+  EXPECT_TRUE(exported.notes.empty());
+  EXPECT_EQ(exported.model.mesh.n_nodes(), original.mesh.n_nodes() + 6 + 6 + 1);  // two clusters, one new reference
+  const Mat6 expected = rigid_body_mass(original), computed = rigid_body_mass(exported.model);
+  EXPECT_LT((computed - expected).norm(), 1e-12 * expected.norm());
+  const SolveOutcome a = solve_model(original, false), b = solve_model(exported.model, false);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  ASSERT_EQ(a.modal.n_modes(), b.modal.n_modes());
+  for (int i = 0; i < a.modal.n_modes(); ++i) {
+    EXPECT_NEAR(b.modal.omega2(i), a.modal.omega2(i), 1e-8 * a.modal.omega2(i)) << "mode " << i + 1;
+  }
+}
