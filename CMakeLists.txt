@@ -27,7 +27,9 @@ target_compile_options(carbody_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 # --- core: mesh, model, dof, elements, assembly, post (Eigen only) -------------------------------
 find_package(Threads REQUIRED)
+find_package(BLAS REQUIRED)  # OpenBLAS as the active libblas.so.3 (tools/install-deps.sh)
 add_library(carbody_core
+  src/core/dense_blas.cpp
   src/core/sparse_product.cpp
   src/mesh/mesh.cpp
   src/model/model.cpp
@@ -49,7 +51,7 @@ add_library(carbody_core
 )
 add_library(carbody::core ALIAS carbody_core)
 target_include_directories(carbody_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(carbody_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads carbody_warnings)
+target_link_libraries(carbody_core PUBLIC Eigen3::Eigen BLAS::BLAS PRIVATE Threads::Threads carbody_warnings)
 
 # --- quality: mesh-quality metrics and reports (VTK/Verdict, nlohmann_json) ----------------------
 add_library(carbody_quality

@@ -21,6 +21,7 @@ carbody_add_gtest(test_core LABEL unit
     unit/elements/test_shell_tri3.cpp
     unit/dof/test_dof_map.cpp
     unit/assembly/test_assembler.cpp
+    unit/core/test_products.cpp
   LIBS carbody::core)
 
 carbody_add_gtest(test_quality LABEL unit

@@ -2,6 +2,7 @@
 #include <carbody/io/modal_output.hpp>
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <iomanip>
@@ -48,6 +49,15 @@ void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
   });
 }
 
+namespace {
+/// Peak resident set size of this process so far [GB] (getrusage: ru_maxrss in KiB on Linux).
+double peak_rss_gb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) * 1024.0 / 1e9;
+}
+}  // namespace
+
 void write_summary_json(const std::string& path, const SolveOutcome& o) {
   using nlohmann::json;
   json j;
@@ -68,6 +78,28 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   j["shift_hz"] = -frequency_hz(-o.modal.shift_omega2);
   j["n_attempts"] = o.modal.n_attempts;
   j["n_operator_applications"] = o.modal.n_operator_applications;
+  j["eigensolver"] = o.modal.eigensolver;
+  // Spectrum slices (one entry for a single shift): boundaries, shift, counts, runs and timings.
+  json slices = json::array();
+  for (const ModalSlice& slice : o.modal.slices) {
+    auto signed_hz = [](double omega2) {
+      return omega2 < 0.0 ? -frequency_hz(-omega2) : frequency_hz(omega2);
+    };
+    slices.push_back({{"lower_hz", signed_hz(slice.lower_omega2)},
+                      {"upper_hz", signed_hz(slice.upper_omega2)},
+                      {"shift_hz", signed_hz(slice.shift_omega2)},
+                      {"factorization", slice.factorization},
+                      {"sturm_lower", slice.sturm_lower},
+                      {"sturm_upper", slice.sturm_upper},
+                      {"modes", slice.n_modes},
+                      {"runs", slice.n_runs},
+                      {"requested", slice.n_requested},
+                      {"solves", slice.n_solves},
+                      {"factorize_s", slice.factorize_seconds},
+                      {"lanczos_s", slice.lanczos_seconds}});
+  }
+  j["slices"] = slices;
+  j["peak_rss_gb"] = peak_rss_gb();
   j["rigid_modes"] = {{"expected", o.rigid.expected}, {"found", o.rigid.found}, {"ok", o.rigid.ok},
                       {"threshold_hz", o.rigid.threshold_hz}, {"diagnosis", o.rigid.diagnosis}};
   j["total_mass"] = o.mass.mass;

@@ -9,6 +9,8 @@
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/quality/quality_output.hpp>
 
+#include <malloc.h>
+
 #include <cctype>
 #include <chrono>
 #include <filesystem>
@@ -30,6 +32,13 @@ public:
 private:
   std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
 };
+
+/// Returns the heap memory freed so far to the operating system (glibc malloc_trim). Reading a
+/// large mesh (Gmsh's own model, then ours), the quality report and the assembly's element
+/// workspaces leave many small freed blocks in the heap; the large matrices that follow (K, M,
+/// the factor, the Krylov basis) are mmap'ed and cannot reuse them, so without the trim they stay
+/// in the resident set for the whole run.
+void release_free_heap() { malloc_trim(0); }
 
 }  // namespace
 
@@ -77,7 +86,9 @@ SolveOutcome solve_model(const Model& model, bool verbose) {
     std::cerr << "carbody: assembling K and M\n";
   }
 
+  release_free_heap();
   const AssembledSystem system = assemble(model, dofs, model.analysis.mass);
+  release_free_heap();
   outcome.n_mass_floor_dofs = system.n_mass_floor_dofs;
   outcome.mass = mass_properties(system.rigid_body_mass);
   outcome.timings.emplace_back("assemble", clock.lap());

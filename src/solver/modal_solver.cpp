@@ -54,6 +54,7 @@
 /// Limitations: each slice boundary costs one MUMPS factorisation, so the sliced solve wall is
 /// ≳ (number of slices + 1) factorisations; the modes found are held in memory (n × N), as in the
 /// result.
+#include <carbody/core/dense_blas.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/sparse_product.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>
@@ -222,6 +223,12 @@ struct LanczosRun {
   bool no_room = false;  ///< the block basis does not fit in the (deflated) space: not run
 };
 
+/// Name of the Krylov eigensolver selected by the options (ModalResult::eigensolver).
+std::string eigensolver_name(const ModalOptions& options) {
+  return options.block_size > 0 ? "block Krylov-Schur, p = " + std::to_string(options.block_size)
+                                : std::string("Spectra Lanczos");
+}
+
 /// Columns of a block Krylov–Schur basis for nev wanted pairs with blocks of p: ncv =
 /// max(2 nev, nev + 2p) + p (ARPACK's ncv ≥ 2 nev, and room for two blocks beyond the wanted
 /// ones), but the basis (ncv + p columns of n doubles) is held within max_basis_gb, down to
@@ -251,13 +258,17 @@ LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M,
   block.max_restarts = options.max_iterations;
   block.seed = seed;
   block.side = SpectrumSide::Above;
+  const auto start_clock = Clock::now();
+  block.on_cycle = [&](int cycle, Index converged, Index wanted) {
+    log("  cycle ", cycle + 1, ": ", converged, " of ", wanted, " wanted Ritz pairs converged, ",
+        seconds_since(start_clock), " s");
+  };
   if (block.ncv + block.block_size + deflated.cols() > n) {
     run.no_room = true;
     return run;
   }
   log("block Krylov-Schur: nev=", nev, ", ncv=", block.ncv, ", block ", block.block_size, ", ",
       deflated.cols(), " deflated");
-  const auto start_clock = Clock::now();
   BlockKrylovSchurResult block_run;
   try {
     block_run = block_krylov_schur(inverse, M, deflated, block);
@@ -412,7 +423,7 @@ Eigen::VectorXd relative_residuals(const SparseMatrix& K, const SparseMatrix& M,
     }
     if (gram_error) {
       // Columns first..first+width of ΦᵀMΦ − I.
-      Eigen::MatrixXd gram = modes.transpose() * M_block;
+      Eigen::MatrixXd gram = gemm_tn(modes, M_block);
       for (Index j = 0; j < width; ++j) gram(first + j, j) -= 1.0;
       *gram_error = std::max(*gram_error, gram.cwiseAbs().maxCoeff());
     }
@@ -453,7 +464,7 @@ EigenPairs verified_pairs(const SparseMatrix& K, const SparseMatrix& M, const Ei
     mass_block.resize(block.rows(), width);
     for (int pass = 0; pass < 2 && locked.size() > 0; ++pass) {
       symmetric_lower_product(M, block, mass_block);
-      block.noalias() -= locked.modes * (locked.modes.transpose() * mass_block);
+      subtract_product(block, locked.modes, gemm_tn(locked.modes, mass_block));
     }
     symmetric_lower_product(M, block, mass_block);
     for (Index j = 0; j < width; ++j) {
@@ -827,6 +838,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
   cholmod.release();
   mumps.release();
   result.n_operator_applications = static_cast<int>(solves());
+  result.eigensolver = eigensolver_name(options);
 
   // Certified: every mode below `lower` is in `found` (the slice counts add up to ν(lower)).
   Index kept = count_lower;
@@ -1177,6 +1189,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
     locked = accepted;
   }
   result.n_operator_applications = static_cast<int>(inverse.n_solves());
+  result.eigensolver = used_dense ? "dense" : eigensolver_name(options);
   result.capped = capped;
   result.sturm_count = certified_count;
   result.sturm_shift_omega2 = certified_shift;

@@ -75,7 +75,8 @@ TEST(Cli, SolveWritesModesAndSummary) {
   text << json.rdbuf();
   for (const char* key : {"modes_found", "sturm_count", "fmax_hz", "max_residual", "max_orthogonality_error",
                           "rigid_modes", "total_mass", "center_of_mass", "inertia_tensor", "n_nodes", "n_dofs",
-                          "timings", "status"}) {
+                          "timings", "status", "eigensolver", "slices", "peak_rss_gb", "factorization",
+                          "sturm_upper"}) {
     EXPECT_NE(text.str().find(std::string("\"") + key + "\""), std::string::npos) << key;
   }
   EXPECT_NE(run.output.find("status: ok"), std::string::npos) << run.output;

@@ -31,6 +31,7 @@
 #include <carbody/solver/modal_solver.hpp>
 #include <carbody/solver/sturm_count.hpp>
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -106,7 +107,9 @@ int main(int argc, char** argv) {
     const double dofs_s = seconds_since(clock);
 
     clock = Clock::now();
+    malloc_trim(0);  // as solve_model: the freed heap of reading goes back to the system
     AssembledSystem system = assemble(model, dofs, model.analysis.mass);
+    malloc_trim(0);
     outcome.mass = mass_properties(system.rigid_body_mass);
     const double assemble_s = seconds_since(clock);
 

@@ -1,16 +1,20 @@
 #!/usr/bin/env python3
-"""carbody against CalculiX 2.20 on the SAME deck of the ICF coach (issue 8): time, memory and
-frequencies of both codes on one mesh.
+"""carbody against CalculiX 2.20 on the SAME deck of the ICF coach or of the shell box (issue 8):
+time, memory and frequencies of both codes on one mesh.
+
+--model box: the closed 24 x 3 x 3 m steel box of 5 mm MITC4/S4 shells of tools/bench/run_ladder.py
+(shells only: the deck is exact, no export approximation) instead of the coach, whose beams on shell
+nodes CalculiX joins too stiffly (validation/README.md, junction_study.py).
 
 Steps (every command is echoed to stderr):
   1. carbody mesh coach --size H --out DIR                  -> DIR/coach.yaml (free-free coach;
          --suspended: DIR/coach_suspended.yaml, on its secondary suspension springs)
-  2. carbody export DIR/coach.yaml --format inp --out DIR/coach.inp --modes 1
+  2. carbody export DIR/coach.yaml --format inp --out DIR/deck.inp --modes 1
          (the deck; approximations on stderr and as ** comments, include/carbody/io/inp_writer.hpp)
-  3. carbody solve DIR/coach.inp --fmax F --max-modes 100000 --out DIR/carbody   (timed)
+  3. carbody solve DIR/deck.inp --fmax F --max-modes 100000 --out DIR/carbody   (timed)
          N = sturm_count of DIR/carbody/summary.json: every mode of the deck below F, rigid included
   4. carbody export ... --modes N      (the same deck, *FREQUENCY N)
-  5. ccx -i coach (in DIR, timed)      -> DIR/coach.dat, eigenvalue table parsed as in run.sh
+  5. ccx -i deck (in DIR, timed)       -> DIR/deck.dat, eigenvalue table parsed as in run.sh
 Both timed runs go through `/usr/bin/time -v` (wall clock, peak RSS) with the same thread count:
 OMP_NUM_THREADS and OPENBLAS_NUM_THREADS for both; for ccx also CCX_NPROC_STIFFNESS,
 CCX_NPROC_EQUATION_SOLVER, CCX_NPROC_RESULTS and NUMBER_OF_CPUS (the thread variables the
@@ -22,8 +26,8 @@ Modes are compared by order after the rigid modes of both codes (carbody's rigid
 difference = (f_carbody - f_ccx) / f_ccx. Prints a Markdown table; exit 1 when a flexible mode
 differs by more than --tolerance (default 1 %).
 
-usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--carbody build/carbody] [--fmax 25]
-       [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended]
+usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--model coach|box] [--carbody build/carbody]
+       [--fmax 25] [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended]
 """
 import argparse
 import json
@@ -79,10 +83,11 @@ def ccx_frequencies(path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--size", type=float, required=True, help="coach element size h [m]")
+    parser.add_argument("--size", type=float, required=True, help="element size h [m]")
+    parser.add_argument("--model", choices=["coach", "box"], default="coach")
     parser.add_argument("--carbody", default=os.path.join(ROOT, "build", "carbody"))
     parser.add_argument("--params", default=os.path.join(ROOT, "meshes", "icf_coach", "coach_params.yaml"))
-    parser.add_argument("--fmax", type=float, default=25.0, help="band [Hz] (default 25)")
+    parser.add_argument("--fmax", type=float, default=None, help="band [Hz] (default 25 for the coach, 6 for the box)")
     parser.add_argument("--threads", type=int, default=2, help="threads for both codes (default 2)")
     parser.add_argument("--work", help="work directory (kept; default: a new temporary directory)")
     parser.add_argument("--tolerance", type=float, default=0.01, help="relative, flexible modes (default 0.01)")
@@ -93,16 +98,28 @@ def main():
     work = os.path.abspath(args.work or tempfile.mkdtemp(prefix=f"coach_vs_ccx_{args.size:g}_"))
     os.makedirs(work, exist_ok=True)
     carbody = os.path.abspath(args.carbody)
-    deck = os.path.join(work, "coach.inp")
+    deck = os.path.join(work, "deck.inp")
     threads = str(args.threads)
     env = dict(os.environ, OMP_NUM_THREADS=threads, OPENBLAS_NUM_THREADS=threads)
     ccx_env = dict(env, CCX_NPROC_STIFFNESS=threads, CCX_NPROC_EQUATION_SOLVER=threads, CCX_NPROC_RESULTS=threads,
                    NUMBER_OF_CPUS=threads)
     load_before = os.getloadavg()
 
-    run([carbody, "mesh", "coach", "--params", os.path.abspath(args.params), "--size", f"{args.size:g}", "--out", work],
-        cwd=ROOT)
-    model = "coach_suspended.yaml" if args.suspended else "coach.yaml"
+    if args.fmax is None:
+        args.fmax = 25.0 if args.model == "coach" else 6.0
+    if args.model == "coach":
+        run([carbody, "mesh", "coach", "--params", os.path.abspath(args.params), "--size", f"{args.size:g}",
+             "--out", work], cwd=ROOT)
+        model = "coach_suspended.yaml" if args.suspended else "coach.yaml"
+    else:
+        sys.path.insert(0, os.path.join(ROOT, "tools", "bench"))
+        import run_ladder  # the box geometry and model file of the benchmark ladder
+        with open(os.path.join(work, "box.geo"), "w") as f:
+            f.write(run_ladder.GEO.format(length=24.0, width=3.0, size=args.size))
+        run(["gmsh", "-2", os.path.join(work, "box.geo"), "-o", os.path.join(work, "box.msh"), "-v", "1"])
+        model = "box.yaml"
+        with open(os.path.join(work, model), "w") as f:
+            f.write(run_ladder.MODEL.format(fmax=args.fmax))
     export = [carbody, "export", os.path.join(work, model), "--format", "inp", "--out", deck, "-q"]
     notes = run(export + ["--modes", "1"]).stderr
     run([carbody, "solve", deck, "--fmax", f"{args.fmax:g}", "--max-modes", "100000", "--out",
@@ -110,20 +127,21 @@ def main():
     summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
     n_modes = int(summary["sturm_count"])
     run(export + ["--modes", str(n_modes)])
-    ccx_run = run(["ccx", "-i", "coach"], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
+    ccx_run = run(["ccx", "-i", "deck"], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
     open(os.path.join(work, "ccx.log"), "w").write(ccx_run.stdout + ccx_run.stderr)
     ccx_threads = sorted({l.strip() for l in ccx_run.stdout.splitlines() if "cpu(s)" in l})
     load_after = os.getloadavg()
 
     f_carbody = summary["frequencies_hz"]
-    f_ccx = ccx_frequencies(os.path.join(work, "coach.dat"))
+    f_ccx = ccx_frequencies(os.path.join(work, "deck.dat"))
     n_rigid = int(summary["rigid_modes"]["expected"])
     carbody_wall, carbody_rss = time_report(os.path.join(work, "carbody.time"))
     ccx_wall, ccx_rss = time_report(os.path.join(work, "ccx.time"))
     version = subprocess.run(["ccx", "-v"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
     version = next((l.strip() for l in version.splitlines() if "ersion" in l), "ccx")
 
-    print(f"## ICF coach ({model}) h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
+    title = f"ICF coach ({model})" if args.model == "coach" else "shell box 24 x 3 x 3 m, 5 mm"
+    print(f"## {title} h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
     print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; "
           f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
     print(f"- CalculiX: {version}; threads {threads} for both codes (ccx: {'; '.join(ccx_threads)})")

@@ -35,6 +35,7 @@
 /// `Eigen::MatrixXd solve(const Eigen::MatrixXd& X) const` = (K − σM)⁻¹ X and rows().
 /// Limitations: no locking of converged vectors inside a run (they stay in the kept basis), no
 /// polynomial filtering; M positive definite is required (a non-positive M-norm is a breakdown).
+#include <carbody/core/dense_blas.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/sparse_product.hpp>
 #include <carbody/core/types.hpp>
@@ -44,6 +45,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -64,6 +66,9 @@ struct BlockKrylovSchurOptions {
   int max_restarts = 1000;      ///< thick restarts after the first expansion
   unsigned seed = 1;            ///< start block (deterministic)
   SpectrumSide side = SpectrumSide::Above;
+  /// Called after each Rayleigh–Ritz (cycle number from 0, wanted pairs converged so far, nev):
+  /// progress for the caller's log, at millions of DOF a cycle takes minutes. May be empty.
+  std::function<void(int cycle, Eigen::Index converged, Eigen::Index nev)> on_cycle;
 };
 
 struct BlockKrylovSchurResult {
@@ -87,11 +92,16 @@ namespace block_krylov_detail {
 using Index = Eigen::Index;
 using Clock = std::chrono::steady_clock;
 
+/// Rows per chunk of the in-place basis updates V ← V Y (restart, Ritz vectors): the chunk buffer
+/// is kRowChunk × m (≤ 40 MB for m ≤ 160), each chunk one BLAS product.
+constexpr Index kRowChunk = 32768;
+
 inline double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// M X products: carbody::symmetric_lower_product (core/sparse_product.hpp), chunked and threaded.
+// M X products: carbody::symmetric_lower_product (core/sparse_product.hpp), chunked and threaded;
+// the tall-skinny dense products through BLAS (core/dense_blas.hpp), threaded by OpenBLAS.
 
 /// Uniform [−½, ½] entries from `generator`.
 inline void fill_random(Eigen::Ref<Eigen::MatrixXd> X, std::mt19937_64& generator) {
@@ -166,12 +176,12 @@ class Run {
     Eigen::MatrixXd coefficients = Eigen::MatrixXd::Zero(m + m_p, m_p);
     const Eigen::VectorXd reference = W.colwise().norm().transpose();
     {
-      const Eigen::MatrixXd A = m_MU.transpose() * W;  // Uᵀ M C U
-      W.noalias() -= m_V.middleCols(m, m_p) * A;
+      const Eigen::MatrixXd A = gemm_tn(m_MU, W);  // Uᵀ M C U
+      subtract_product(W, m_V.middleCols(m, m_p), A);
       coefficients.middleRows(m, m_p) += A;
       if (m_has_previous) {
-        const Eigen::MatrixXd B = m_MU_previous.transpose() * W;  // U₋ᵀ M C U
-        W.noalias() -= m_V.middleCols(m - m_p, m_p) * B;
+        const Eigen::MatrixXd B = gemm_tn(m_MU_previous, W);  // U₋ᵀ M C U
+        subtract_product(W, m_V.middleCols(m - m_p, m_p), B);
         coefficients.middleRows(m - m_p, m_p) += B;
       }
     }
@@ -181,11 +191,11 @@ class Run {
       const Eigen::VectorXd before = W.colwise().norm().transpose();
       symmetric_lower_product(m_M, W, MW);
       if (m_D.cols() > 0) {
-        const Eigen::MatrixXd c_deflated = m_D.transpose() * MW;
-        W.noalias() -= m_D * c_deflated;
+        const Eigen::MatrixXd c_deflated = gemm_tn(m_D, MW);
+        subtract_product(W, m_D, c_deflated);
       }
-      const Eigen::MatrixXd c_basis = m_V.leftCols(m + m_p).transpose() * MW;
-      W.noalias() -= m_V.leftCols(m + m_p) * c_basis;
+      const Eigen::MatrixXd c_basis = gemm_tn(m_V.leftCols(m + m_p), MW);
+      subtract_product(W, m_V.leftCols(m + m_p), c_basis);
       coefficients += c_basis;
       const Eigen::VectorXd after = W.colwise().norm().transpose();
       if ((after.array() >= kReorthogonalise * before.array()).all()) break;
@@ -237,11 +247,11 @@ class Run {
   void restart(Index m, Index keep, const Eigen::VectorXd& theta, const Eigen::MatrixXd& Y) {
     const Eigen::MatrixXd Y_keep = Y.leftCols(keep);
     // V[:, 0:keep] = V[:, 0:m] Y_keep in place, by row chunks (each chunk only reads its rows).
-    constexpr Index kChunk = 4096;
     Eigen::MatrixXd chunk;
-    for (Index first = 0; first < m_n; first += kChunk) {
-      const Index rows = std::min(kChunk, m_n - first);
-      chunk.noalias() = m_V.block(first, 0, rows, m) * Y_keep;
+    for (Index first = 0; first < m_n; first += kRowChunk) {
+      const Index rows = std::min(kRowChunk, m_n - first);
+      chunk.resize(rows, keep);
+      gemm(1.0, m_V.block(first, 0, rows, m), false, Y_keep, false, 0.0, chunk);
       m_V.block(first, 0, rows, keep) = chunk;
     }
     // Columns ascend and keep ≤ m: a source column is read before it can be overwritten.
@@ -267,12 +277,12 @@ class Run {
     CARBODY_ASSERT(k <= m);
     Eigen::MatrixXd coupling = m_H.block(m, 0, m_p, m) * Y_selected;
     for (Index j = 0; j < coupling.cols(); ++j) coupling.col(j) /= theta_selected[j];
-    constexpr Index kChunk = 4096;
     Eigen::MatrixXd chunk;
-    for (Index first = 0; first < m_n; first += kChunk) {
-      const Index rows = std::min(kChunk, m_n - first);
-      chunk.noalias() = m_V.block(first, 0, rows, m) * Y_selected;
-      chunk.noalias() += m_V.block(first, m, rows, m_p) * coupling;
+    for (Index first = 0; first < m_n; first += kRowChunk) {
+      const Index rows = std::min(kRowChunk, m_n - first);
+      chunk.resize(rows, k);
+      gemm(1.0, m_V.block(first, 0, rows, m), false, Y_selected, false, 0.0, chunk);
+      gemm(1.0, m_V.block(first, m, rows, m_p), false, coupling, false, 1.0, chunk);
       m_V.block(first, 0, rows, k) = chunk;
     }
     m_V.conservativeResize(m_n, k);  // column-major: the first k columns stay in place
@@ -294,12 +304,12 @@ class Run {
       // so C U has only roundoff-sized components along D (times θ_D/θ); a second pass against
       // D would remove nothing more.
       if (m_D.cols() > 0 && (pass == 0 || m_project_twice)) {
-        const Eigen::MatrixXd c_deflated = m_D.transpose() * MW;
-        W.noalias() -= m_D * c_deflated;
+        const Eigen::MatrixXd c_deflated = gemm_tn(m_D, MW);
+        subtract_product(W, m_D, c_deflated);
       }
       if (basis > 0) {
-        const Eigen::MatrixXd c_basis = m_V.leftCols(basis).transpose() * MW;
-        W.noalias() -= m_V.leftCols(basis) * c_basis;
+        const Eigen::MatrixXd c_basis = gemm_tn(m_V.leftCols(basis), MW);
+        subtract_product(W, m_V.leftCols(basis), c_basis);
         if (coefficients) *coefficients += c_basis;
       }
       symmetric_lower_product(m_M, W, MW);
@@ -323,7 +333,7 @@ class Run {
     Eigen::MatrixXd W = W_in, MW = MW_in;
     R = Eigen::MatrixXd::Identity(m_p, m_p);
     for (int round = 0; round < 2; ++round) {
-      Eigen::MatrixXd G = W.transpose() * MW;
+      Eigen::MatrixXd G = gemm_tn(W, MW);
       G = 0.5 * (G + G.transpose()).eval();
       Eigen::LLT<Eigen::MatrixXd> cholesky(G);
       if (cholesky.info() != Eigen::Success) return false;
@@ -448,6 +458,7 @@ BlockKrylovSchurResult block_krylov_schur(const Operator& inverse, const SparseM
       if (ok && j < nev) ++n_wanted_converged;
     }
     result.converged = n_wanted_converged == nev;
+    if (options.on_cycle) options.on_cycle(cycle, n_wanted_converged, nev);
     if (result.converged || result.breakdown || cycle >= options.max_restarts) {
       result.theta.resize(static_cast<Index>(converged.size()));
       Eigen::MatrixXd Y_selected(m, static_cast<Index>(converged.size()));

@@ -109,6 +109,8 @@ struct ModalResult {
   int n_requested = 0;        ///< modes requested in the final attempt
   int n_attempts = 0;
   int n_operator_applications = 0;  ///< solves with the factor
+  /// The eigensolver used: "block Krylov-Schur, p = 8", "Spectra Lanczos", "dense" or "" (none).
+  std::string eigensolver;
   ModalTimings timings;
   /// Slices of the band, ascending (one entry, CHOLMOD at σ₀, when not sliced; none on the dense
   /// path or when no mode is below fmax).

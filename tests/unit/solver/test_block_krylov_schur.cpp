@@ -1,6 +1,5 @@
 /// Block Krylov–Schur on small pencils against a dense generalized eigensolve, with the CHOLMOD
 /// (SPD shift) and MUMPS (interior shift) operators; the one-pass symmetric product kernel.
-#include <carbody/core/sparse_product.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/sturm_count.hpp>
@@ -155,40 +154,6 @@ TEST(BlockKrylovSchur, RestartLimitGivesAnUnconvergedResultNotAnError) {
                          [&](double a, double b) { return std::abs(a - omega2) < std::abs(b - omega2); }) -
         rod.omega2.data();
     EXPECT_NEAR(omega2, rod.omega2[nearest], 1e-8 * rod.omega2[nearest]);
-  }
-}
-
-TEST(SymmetricLowerProduct, MatchesEigenAndIgnoresTheUpperTriangle) {
-  const int n = 300;
-  std::mt19937 generator(7u);
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::vector<Eigen::Triplet<double>> lower_entries, full_entries;
-  for (int j = 0; j < n; ++j) {
-    for (int i = j; i < std::min(n, j + 9); ++i) {
-      const double a = value(generator);
-      lower_entries.emplace_back(i, j, a);
-      full_entries.emplace_back(i, j, a);
-      if (i != j) full_entries.emplace_back(j, i, a);
-    }
-  }
-  SparseMatrix lower(n, n), full(n, n);
-  lower.setFromTriplets(lower_entries.begin(), lower_entries.end());
-  full.setFromTriplets(full_entries.begin(), full_entries.end());
-  for (int columns : {1, 5, 16, 17, 40}) {
-    const Eigen::MatrixXd X = Eigen::MatrixXd::Random(n, columns);
-    const Eigen::MatrixXd reference = lower.selfadjointView<Eigen::Lower>() * X;
-    for (int threads : {1, 2, 3}) {
-      Eigen::MatrixXd Y(n, columns), Y_full(n, columns);
-      symmetric_lower_product(lower, X, Y, threads);
-      symmetric_lower_product(full, X, Y_full, threads);
-      EXPECT_LT((Y - reference).norm(), 1e-13 * reference.norm())
-          << columns << " columns, " << threads << " threads";
-      EXPECT_LT((Y_full - reference).norm(), 1e-13 * reference.norm())
-          << columns << " columns, " << threads << " threads";
-    }
-    const Eigen::VectorXd forms = symmetric_quadratic_forms(lower, X);
-    const Eigen::VectorXd expected = X.cwiseProduct(reference).colwise().sum().transpose();
-    EXPECT_LT((forms - expected).norm(), 1e-12 * expected.norm()) << columns << " columns";
   }
 }
 

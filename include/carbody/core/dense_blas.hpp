@@ -1,0 +1,30 @@
+#pragma once
+/// Dense matrix products through the system BLAS (dgemm; OpenBLAS, threaded over the cores, is
+/// the active BLAS: tools/install-deps.sh).
+///
+/// Why not Eigen's operator*: Eigen's own GEMM runs on one thread unless Eigen is built with
+/// OpenMP, and the tall-and-skinny products of the Krylov eigensolver (n × m basis against n × p
+/// blocks, n up to 3.7M, m ~ 130) then leave the second core idle; measured on the paper-size
+/// coach (3.68M DOF), the block Krylov–Schur ran on one core outside the triangular solves.
+/// Defining EIGEN_USE_BLAS instead would change every dynamic-size product of the code base (and
+/// must be the same in every translation unit), so the few hot products call dgemm here.
+/// Operands: column-major blocks with unit inner stride (columns, column ranges and blocks of a
+/// MatrixXd); dimensions must fit a BLAS int.
+#include <Eigen/Dense>
+
+namespace carbody {
+
+using ConstBlockRef = Eigen::Ref<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+using BlockRef = Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+
+/// C ← α op(A) op(B) + β C, op(X) = X or Xᵀ (transpose_a / transpose_b). C must not alias A or B.
+void gemm(double alpha, const ConstBlockRef& A, bool transpose_a, const ConstBlockRef& B,
+          bool transpose_b, double beta, BlockRef C);
+
+/// Aᵀ B as a new matrix (e.g. the coefficients Vᵀ (M W) of a Gram–Schmidt pass).
+Eigen::MatrixXd gemm_tn(const ConstBlockRef& A, const ConstBlockRef& B);
+
+/// C ← C − A B (e.g. W ← W − V c).
+void subtract_product(BlockRef C, const ConstBlockRef& A, const ConstBlockRef& B);
+
+}  // namespace carbody

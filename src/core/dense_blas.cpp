@@ -1,0 +1,61 @@
+/// Dense products through BLAS dgemm (see core/dense_blas.hpp).
+#include <carbody/core/dense_blas.hpp>
+#include <carbody/core/error.hpp>
+
+#include <algorithm>
+#include <limits>
+
+extern "C" {
+// Reference BLAS interface (Fortran calling convention; OpenBLAS provides it).
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc);
+}
+
+namespace carbody {
+
+namespace {
+
+int blas_int(Eigen::Index value, const char* what) {
+  CARBODY_REQUIRE(value >= 0 && value <= std::numeric_limits<int>::max(),
+                  "gemm: " << what << " = " << value << " exceeds the BLAS integer range");
+  return static_cast<int>(value);
+}
+
+}  // namespace
+
+void gemm(double alpha, const ConstBlockRef& A, bool transpose_a, const ConstBlockRef& B,
+          bool transpose_b, double beta, BlockRef C) {
+  const Eigen::Index m = transpose_a ? A.cols() : A.rows();
+  const Eigen::Index k = transpose_a ? A.rows() : A.cols();
+  const Eigen::Index k_b = transpose_b ? B.cols() : B.rows();
+  const Eigen::Index n = transpose_b ? B.rows() : B.cols();
+  CARBODY_REQUIRE(k == k_b && C.rows() == m && C.cols() == n,
+                  "gemm: op(A) is " << m << "x" << k << ", op(B) " << k_b << "x" << n << ", C "
+                                    << C.rows() << "x" << C.cols());
+  if (m == 0 || n == 0) return;
+  if (k == 0) {
+    if (beta == 0.0) C.setZero();
+    else C *= beta;
+    return;
+  }
+  const int mi = blas_int(m, "rows"), ni = blas_int(n, "columns"), ki = blas_int(k, "inner size");
+  // Leading dimensions of at least 1 (BLAS requires lda ≥ max(1, rows)).
+  const int lda = std::max(1, blas_int(A.outerStride(), "lda"));
+  const int ldb = std::max(1, blas_int(B.outerStride(), "ldb"));
+  const int ldc = std::max(1, blas_int(C.outerStride(), "ldc"));
+  const char ta = transpose_a ? 'T' : 'N', tb = transpose_b ? 'T' : 'N';
+  dgemm_(&ta, &tb, &mi, &ni, &ki, &alpha, A.data(), &lda, B.data(), &ldb, &beta, C.data(), &ldc);
+}
+
+Eigen::MatrixXd gemm_tn(const ConstBlockRef& A, const ConstBlockRef& B) {
+  Eigen::MatrixXd C(A.cols(), B.cols());
+  gemm(1.0, A, true, B, false, 0.0, C);
+  return C;
+}
+
+void subtract_product(BlockRef C, const ConstBlockRef& A, const ConstBlockRef& B) {
+  gemm(-1.0, A, false, B, false, 1.0, C);
+}
+
+}  // namespace carbody

@@ -1,0 +1,97 @@
+/// Products of core/sparse_product.hpp (symmetric lower-triangle sparse × dense, threaded) and
+/// core/dense_blas.hpp (BLAS dgemm on Eigen blocks), checked against Eigen's own products.
+#include <carbody/core/dense_blas.hpp>
+#include <carbody/core/error.hpp>
+#include <carbody/core/sparse_product.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace carbody {
+namespace {
+
+TEST(SymmetricLowerProduct, MatchesEigenAndIgnoresTheUpperTriangle) {
+  const int n = 300;
+  std::mt19937 generator(7u);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> lower_entries, full_entries;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < std::min(n, j + 9); ++i) {
+      const double a = value(generator);
+      lower_entries.emplace_back(i, j, a);
+      full_entries.emplace_back(i, j, a);
+      if (i != j) full_entries.emplace_back(j, i, a);
+    }
+  }
+  SparseMatrix lower(n, n), full(n, n);
+  lower.setFromTriplets(lower_entries.begin(), lower_entries.end());
+  full.setFromTriplets(full_entries.begin(), full_entries.end());
+  for (int columns : {1, 5, 16, 17, 40}) {
+    const Eigen::MatrixXd X = Eigen::MatrixXd::Random(n, columns);
+    const Eigen::MatrixXd reference = lower.selfadjointView<Eigen::Lower>() * X;
+    for (int threads : {1, 2, 3}) {
+      Eigen::MatrixXd Y(n, columns), Y_full(n, columns);
+      symmetric_lower_product(lower, X, Y, threads);
+      symmetric_lower_product(full, X, Y_full, threads);
+      EXPECT_LT((Y - reference).norm(), 1e-13 * reference.norm())
+          << columns << " columns, " << threads << " threads";
+      EXPECT_LT((Y_full - reference).norm(), 1e-13 * reference.norm())
+          << columns << " columns, " << threads << " threads";
+    }
+    const Eigen::VectorXd forms = symmetric_quadratic_forms(lower, X);
+    const Eigen::VectorXd expected = X.cwiseProduct(reference).colwise().sum().transpose();
+    EXPECT_LT((forms - expected).norm(), 1e-12 * expected.norm()) << columns << " columns";
+  }
+}
+
+TEST(DenseBlas, GemmMatchesEigenForEveryTransposeAndOnBlocks) {
+  std::mt19937 generator(7);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  auto random = [&](Eigen::Index rows, Eigen::Index cols) {
+    Eigen::MatrixXd X(rows, cols);
+    for (Eigen::Index j = 0; j < cols; ++j)
+      for (Eigen::Index i = 0; i < rows; ++i) X(i, j) = value(generator);
+    return X;
+  };
+  const Eigen::MatrixXd A = random(300, 40), B = random(300, 7), C0 = random(40, 7);
+  // C = 2 Aᵀ B − 0.5 C0
+  Eigen::MatrixXd C = C0;
+  gemm(2.0, A, true, B, false, -0.5, C);
+  EXPECT_LT((C - (2.0 * A.transpose() * B - 0.5 * C0)).norm(), 1e-12 * C.norm());
+  // On column ranges and blocks (outer stride of the parent), A B with A 300 × 40 block.
+  const Eigen::MatrixXd big = random(500, 60);
+  Eigen::MatrixXd target = random(500, 9);
+  const Eigen::MatrixXd Y = random(40, 5);
+  const Eigen::MatrixXd expected_rows = big.block(100, 10, 300, 40) * Y;
+  Eigen::MatrixXd rows_out(300, 5);
+  gemm(1.0, big.block(100, 10, 300, 40), false, Y, false, 0.0, rows_out);
+  EXPECT_LT((rows_out - expected_rows).norm(), 1e-12 * expected_rows.norm());
+  // Writing into a block of a larger matrix: C ← C − A B on target's columns 2..6.
+  const Eigen::MatrixXd before = target;
+  subtract_product(target.middleCols(2, 5), big.middleCols(0, 40), Y);
+  Eigen::MatrixXd reference = before;
+  reference.middleCols(2, 5) -= big.middleCols(0, 40) * Y;
+  EXPECT_LT((target - reference).norm(), 1e-12 * reference.norm());
+  // Aᵀ B and B Aᵀ-shaped transposes.
+  EXPECT_LT((gemm_tn(A, B) - A.transpose() * B).norm(), 1e-12 * (A.transpose() * B).norm());
+  Eigen::MatrixXd outer(7, 40);
+  gemm(1.0, B, true, A, false, 0.0, outer);
+  EXPECT_LT((outer - B.transpose() * A).norm(), 1e-12 * outer.norm());
+  Eigen::MatrixXd both(40, 300);
+  gemm(1.0, C0, false, B, true, 0.0, both);
+  EXPECT_LT((both - C0 * B.transpose()).norm(), 1e-12 * both.norm());
+  // Empty inner dimension: C ← β C.
+  Eigen::MatrixXd scaled = C0;
+  gemm(1.0, Eigen::MatrixXd(0, 40), true, Eigen::MatrixXd(0, 7), false, 3.0, scaled);
+  EXPECT_LT((scaled - 3.0 * C0).norm(), 1e-14 * scaled.norm());
+  // Mismatched shapes are a programming error, not a silent wrong product.
+  Eigen::MatrixXd wrong(5, 5);
+  EXPECT_THROW(gemm(1.0, A, false, B, false, 0.0, wrong), InputError);
+}
+
+}  // namespace
+}  // namespace carbody
