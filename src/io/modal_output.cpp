@@ -73,6 +73,7 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   j["max_modes"] = o.max_modes;
   j["max_residual"] = o.modal.max_residual;
   j["max_orthogonality_error"] = o.modal.max_orthogonality_error;
+  j["max_shift_invert_residual"] = o.modal.max_shift_invert_residual;
   j["solver_status"] = to_string(o.modal.status);
   j["solver_message"] = o.modal.message;
   j["shift_hz"] = -frequency_hz(-o.modal.shift_omega2);

@@ -20,7 +20,9 @@
 ///     resolved. The margin modes above fmax are computed and dropped.
 ///     ncv = max(2·nev + 1, nev + 20) (ARPACK's recommended ncv ≥ 2·nev), capped at n.
 ///  3. Certificate: the number of computed pairs with ω² ≤ ω²max must equal N. Together with small
-///     residuals (each is an eigenpair) and M-orthonormality (they are distinct), this proves no
+///     residuals (each is an eigenpair: the shift-invert residual ρ = ‖Cφ − θφ‖_M/(θ‖φ‖_M) ≤ 1e-8,
+///     see kShiftInvertResidualLimit for why not ‖Kφ − ω²Mφ‖) and M-orthonormality (they are
+///     distinct), this proves no
 ///     mode of the band was missed — the "don't trust converged" rule of STYLE.md. Missing modes (a
 ///     repeated eigenvalue of which Lanczos found only some copies, or band-edge modes that did not
 ///     converge) trigger a retry: the modes found so far are locked and deflated (the operator
@@ -101,8 +103,19 @@ constexpr Index kDenseMaxDofs = 2000;
 /// Two computed eigenvalues closer than this (relative to max(|ω²|, |σ|)) are one repeated
 /// eigenvalue: eigenvalues come out to ~1e-10 relative, symmetric copies agree to ~1e-12.
 constexpr double kClusterRelativeGap = 1e-6;
-/// A pair whose relative residual or M-orthogonality error exceeds this is not an eigenpair.
-constexpr double kResidualLimit = 1e-6;
+/// Acceptance of a computed pair: its shift-invert residual ρ (shift_invert_residuals) and the
+/// M-orthogonality error of the set must not exceed this. The Krylov iterations converge to
+/// ρ ≤ ModalOptions::tolerance (1e-10); 100× leaves room for roundoff in the check itself.
+constexpr double kShiftInvertResidualLimit = 1e-8;
+/// Gross-error limit on the reported relative residual ‖Kφ − ω²Mφ‖/‖Kφ‖ (relative_residuals).
+/// Not the acceptance test: on fine shell meshes this residual has a roundoff floor. φ carries
+/// components of relative size ~ε along the stiffest modes (membrane and drilling, λ_max/ω² ~
+/// 1e11 at 2 cm shells), which K amplifies: measured max 1.2e-8 at 176k DOF (h = 0.1 m coach),
+/// 7e-8 at 615k (h = 0.05), above 1e-6 for some modes at 3.68M (h = 0.02), growing like h^-2.5,
+/// for pairs whose ρ is 1e-10. ρ is computed with (K − σM)⁻¹, which damps those components.
+constexpr double kResidualLimit = 1e-4;
+/// Limit on max |ΦᵀMΦ − I| of the returned modes.
+constexpr double kOrthogonalityLimit = 1e-6;
 /// Columns per block in the residual check: bounds the work matrices to n × kResidualBlock.
 constexpr Index kResidualBlock = 32;
 
@@ -134,6 +147,8 @@ class ProgressLog {
 struct EigenPairs {
   Eigen::VectorXd omega2;
   Eigen::MatrixXd modes;
+  /// Shift-invert residual ρ of each pair (shift_invert_residuals below), once verified.
+  Eigen::VectorXd residual;
   Index size() const { return omega2.size(); }
 };
 
@@ -153,11 +168,17 @@ EigenPairs merge_sorted(EigenPairs first, EigenPairs second, Index n) {
   EigenPairs merged;
   merged.omega2.resize(total);
   merged.modes.resize(n, total);
+  merged.residual.resize(total);
+  auto residual_of = [](const EigenPairs& pairs, Index i) {
+    return i < pairs.residual.size() ? pairs.residual[i] : 0.0;
+  };
   for (Index j = 0; j < total; ++j) {
     const Index i = order[static_cast<std::size_t>(j)];
     merged.omega2[j] = value(i);
     merged.modes.col(j) =
         i < first.size() ? first.modes.col(i) : second.modes.col(i - first.size());
+    merged.residual[j] =
+        i < first.size() ? residual_of(first, i) : residual_of(second, i - first.size());
   }
   return merged;
 }
@@ -230,12 +251,14 @@ std::string eigensolver_name(const ModalOptions& options) {
 }
 
 /// Columns of a block Krylov–Schur basis for nev wanted pairs with blocks of p: ncv =
-/// max(2 nev, nev + 2p) + p (ARPACK's ncv ≥ 2 nev, and room for two blocks beyond the wanted
-/// ones), but the basis (ncv + p columns of n doubles) is held within max_basis_gb, down to
-/// nev + 2p: at 3.7M DOF one column is 29 MB, and 2 × 80 of them would not fit next to the
-/// factor in 24 GB. A smaller ncv costs restarts, not accuracy.
+/// max(2.5 nev, nev + 2p) + p, but the basis (ncv + p columns of n doubles) is held within
+/// max_basis_gb, down to nev + 2p: at 3.7M DOF one column is 29 MB, and 2.5 × 80 of them would
+/// not fit next to the factor in 24 GB. A smaller ncv costs restarts, not accuracy. Measured on the
+/// coach at 176k DOF (58 modes, nev 63, p = 8; block solves / Lanczos s): ncv = 2 nev + p 52 /
+/// 15.0 s, 2.5 nev + p 45 / 12.6 s, 3 nev + p 49 / 14.1 s (fewer restarts, longer
+/// orthogonalisation); p = 16 needs more vectors (560 at 2.5 nev), p = 4 more block solves (77).
 Index block_basis_columns(Index nev, Index p, Index n, double max_basis_gb) {
-  const Index wanted = std::max(2 * nev, nev + 2 * p) + p;
+  const Index wanted = std::max((5 * nev + 1) / 2, nev + 2 * p) + p;
   const double column_gb = 8.0 * static_cast<double>(n) / 1e9;
   const Index budget = static_cast<Index>(max_basis_gb / column_gb) - p;
   return std::max(std::min(wanted, budget), nev + 2 * p);
@@ -438,23 +461,64 @@ void keep_columns(EigenPairs& pairs, const std::vector<Index>& keep) {
     if (from == to) continue;
     pairs.omega2[to] = pairs.omega2[from];
     pairs.modes.col(to) = pairs.modes.col(from);
+    if (pairs.residual.size() > from) pairs.residual[to] = pairs.residual[from];
   }
   const Index kept = static_cast<Index>(keep.size());
   pairs.omega2.conservativeResize(kept);
+  if (pairs.residual.size() > 0) pairs.residual.conservativeResize(kept);
   pairs.modes.conservativeResize(pairs.modes.rows(), kept);  // column-major: shrinks in place
+}
+
+/// Shift-invert residuals ρ_i = ‖C φ_i − θ_i φ_i‖_M / (|θ_i| ‖φ_i‖_M) of pairs (ω²_i, φ_i), with
+/// C = (K − σM)⁻¹ M and θ_i = 1/(ω²_i − σ): the residual the Lanczos iterations converge (in the
+/// same M-norm; Ericsson & Ruhe 1980), computed with the operator's factor, blockwise (one block
+/// solve and two M products per kResidualBlock columns). Unlike ‖Kφ − ω²Mφ‖ it is not amplified
+/// by roundoff components along the stiffest modes (C damps them by their θ ≈ 0), so it measures
+/// convergence also on meshes with millions of DOF.
+template <typename Inverse>
+Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const SparseMatrix& M, double sigma,
+                                            const Eigen::VectorXd& omega2,
+                                       const Eigen::MatrixXd& modes) {
+  const Index count = omega2.size();
+  Eigen::VectorXd rho(count);
+  Eigen::MatrixXd mass_block, residual_block;
+  for (Index first = 0; first < count; first += kResidualBlock) {
+    const Index width = std::min(kResidualBlock, count - first);
+    const auto block = modes.middleCols(first, width);
+    mass_block.resize(block.rows(), width);
+    symmetric_lower_product(M, block, mass_block);
+    const Eigen::VectorXd mass_norm2 = block.cwiseProduct(mass_block).colwise().sum().transpose();
+    Eigen::MatrixXd R = inverse.solve(mass_block);  // C φ
+    Eigen::VectorXd theta(width);
+    for (Index j = 0; j < width; ++j) {
+      theta[j] = 1.0 / (omega2[first + j] - sigma);
+      R.col(j) -= theta[j] * block.col(j);
+    }
+    residual_block.resize(block.rows(), width);
+    symmetric_lower_product(M, R, residual_block);
+    for (Index j = 0; j < width; ++j) {
+      const double r2 = std::max(R.col(j).dot(residual_block.col(j)), 0.0);
+      const double scale = std::abs(theta[j]) * std::sqrt(std::max(mass_norm2[j], 0.0));
+      rho[first + j] = scale > 0.0 && std::isfinite(theta[j])
+                           ? std::sqrt(r2) / scale
+                           : std::numeric_limits<double>::infinity();
+    }
+  }
+  return rho;
 }
 
 /// Verifies the pairs of one Lanczos run before they count towards the certificate or are locked:
 ///  - each vector is M-orthogonalised against the locked modes (twice, classical Gram–Schmidt):
 ///    within a repeated eigenvalue this keeps an eigenvector, and a vector that is (almost) a
 ///    copy of a locked one (remaining M-norm < ½) is dropped as a duplicate;
-///  - a pair whose relative residual exceeds kResidualLimit is dropped: convergence flags can be
-///    stale when a run stops on max_iterations, and a wrong pair must neither be counted nor
-///    deflated.
-/// Blockwise (kResidualBlock columns, BLAS-3 against the locked modes, one pass over K and M per
-/// block) and in place: `pairs` is consumed, the accepted ones are returned in its storage.
-EigenPairs verified_pairs(const SparseMatrix& K, const SparseMatrix& M, const EigenPairs& locked,
-                          EigenPairs pairs, double shift_scale, Index& n_rejected) {
+///  - a pair whose shift-invert residual ρ exceeds kShiftInvertResidualLimit is dropped:
+///    convergence flags can be stale when a run stops on max_iterations, and a wrong pair must
+///    neither be counted nor deflated. ρ is computed with `inverse`, the factor of the run at σ.
+/// Blockwise (kResidualBlock columns, BLAS-3 against the locked modes) and in place: `pairs` is
+/// consumed, the accepted ones are returned in its storage with their ρ.
+template <typename Inverse>
+EigenPairs verified_pairs(const Inverse& inverse, double sigma, const SparseMatrix& M,
+                          const EigenPairs& locked, EigenPairs pairs, Index& n_rejected) {
   const Index count = pairs.size();
   std::vector<Index> keep;
   Eigen::MatrixXd mass_block;
@@ -474,12 +538,12 @@ EigenPairs verified_pairs(const SparseMatrix& K, const SparseMatrix& M, const Ei
       keep.push_back(first + j);
     }
   }
+  pairs.residual.resize(0);
   keep_columns(pairs, keep);
-  const Eigen::VectorXd residual =
-      relative_residuals(K, M, pairs.omega2, pairs.modes, shift_scale, nullptr);
+  pairs.residual = shift_invert_residuals_with(inverse, M, sigma, pairs.omega2, pairs.modes);
   std::vector<Index> good;
-  for (Index j = 0; j < residual.size(); ++j)
-    if (residual[j] <= kResidualLimit) good.push_back(j);
+  for (Index j = 0; j < pairs.size(); ++j)
+    if (pairs.residual[j] <= kShiftInvertResidualLimit) good.push_back(j);
   keep_columns(pairs, good);
   n_rejected = count - pairs.size();
   return pairs;
@@ -508,6 +572,7 @@ EigenPairs pairs_above(const EigenPairs& pairs, double limit) {
   EigenPairs above;
   above.omega2 = pairs.omega2.tail(pairs.size() - first);
   above.modes = pairs.modes.rightCols(pairs.size() - first);
+  if (pairs.residual.size() == pairs.size()) above.residual = pairs.residual.tail(pairs.size() - first);
   return above;
 }
 
@@ -524,17 +589,31 @@ Index count_in(const EigenPairs& pairs, double lower, double upper) {
 ModalResult finish_result(ModalResult result, std::ostringstream& message, const std::string& notes,
                           const ProgressLog& log) {
   if (result.status == ModalStatus::Converged &&
-      (result.max_residual > kResidualLimit || result.max_orthogonality_error > kResidualLimit)) {
+      (result.max_shift_invert_residual > kShiftInvertResidualLimit ||
+       result.max_orthogonality_error > kOrthogonalityLimit ||
+       result.max_residual > kResidualLimit)) {
     result.status = ModalStatus::NotConverged;
-    message << " But the eigenpairs fail the check: max relative residual " << result.max_residual
-            << ", max |Phi^T M Phi - I| " << result.max_orthogonality_error << " (limit "
-            << kResidualLimit << ").";
+    message << " But the eigenpairs fail the check: max shift-invert residual "
+            << result.max_shift_invert_residual << " (limit " << kShiftInvertResidualLimit
+            << "), max |Phi^T M Phi - I| " << result.max_orthogonality_error << " (limit "
+            << kOrthogonalityLimit << "), max relative residual " << result.max_residual
+            << " (limit " << kResidualLimit << ").";
   }
   message << notes;
   result.message = message.str();
-  log(to_string(result.status), ": ", result.message, " max residual ", result.max_residual,
+  log(to_string(result.status), ": ", result.message, " max shift-invert residual ",
+      result.max_shift_invert_residual, ", max relative residual ", result.max_residual,
       ", orthogonality ", result.max_orthogonality_error);
   return result;
+}
+
+/// Copies the verified shift-invert residuals of the first `kept` pairs into the result.
+void set_shift_invert_residuals(ModalResult& result, const EigenPairs& pairs, Index kept) {
+  result.shift_invert_residual =
+      pairs.residual.size() >= kept ? Eigen::VectorXd(pairs.residual.head(kept))
+                                    : Eigen::VectorXd::Zero(kept);
+  result.max_shift_invert_residual =
+      kept > 0 ? result.shift_invert_residual.maxCoeff() : 0.0;
 }
 
 /// The band solved slice by slice (modal_solver.hpp, "Many modes"). Called after the Sturm count
@@ -648,7 +727,8 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     saw_non_finite = saw_non_finite || run.non_finite;
     Index n_rejected = 0;
     const EigenPairs verified =
-        verified_pairs(K, M, deflation, std::move(run.pairs), scale, n_rejected);
+        first ? verified_pairs(cholmod, shift, M, deflation, std::move(run.pairs), n_rejected)
+              : verified_pairs(mumps, shift, M, deflation, std::move(run.pairs), n_rejected);
     if (n_rejected > 0) last_run_converged = false;
     EigenPairs fresh = pairs_above(verified, keep_above);
     log("  ", run.pairs.size(), " of ", nev, " converged in ", run.lanczos_seconds, " s, ",
@@ -666,6 +746,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     const Index kept = count_in(found, -kInfinity, std::nextafter(omega2_max, kInfinity));
     result.omega2 = found.omega2.head(kept);
     result.modes = found.modes.leftCols(kept);
+    set_shift_invert_residuals(result, found, kept);
     mass_normalise(M, result.modes);
     compute_modal_residuals(K, M, result);
     log(to_string(status), ": ", result.message);
@@ -891,6 +972,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
   message << " (" << result.slices.size() << " slices, each certified by the Sturm counts at its"
           << " boundaries).";
   result.omega2 = found.omega2.head(kept);
+  set_shift_invert_residuals(result, found, kept);
   found.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
   result.modes = std::move(found.modes);
   found = EigenPairs{};
@@ -1119,6 +1201,14 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
       result.timings.lanczos += seconds_since(start);
       accepted = std::move(dense);
       used_dense = true;
+      // The same acceptance measure as the Krylov paths, with a factor of K − σM (n ≤ 2000).
+      try {
+        inverse.set_shift(sigma);
+        accepted.residual =
+            shift_invert_residuals_with(inverse, M, sigma, accepted.omega2, accepted.modes);
+      } catch (const NumericalError& error) {
+        return finish_empty(ModalStatus::FactorizationFailed, error.what());
+      }
       last_run_converged = true;
       verdict = certify(accepted);
       break;  // exact up to roundoff: a retry cannot change the outcome
@@ -1173,11 +1263,21 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
         run.error.empty() ? "" : " - " + run.error);
 
     Index n_rejected = 0;
-    EigenPairs fresh =
-        verified_pairs(K, M, locked, std::move(run.pairs), std::abs(sigma), n_rejected);
+    if (!capped) {
+      // Pairs far above the band are dropped before the verification (each costs a share of a
+      // block solve there): the lowest `margin` above ω²max stay, for a cluster at fmax and as
+      // deflation for a retry.
+      Index above = 0;
+      Index keep = 0;
+      while (keep < run.pairs.size() && (run.pairs.omega2[keep] <= omega2_max || above++ < margin))
+        ++keep;
+      run.pairs.omega2.conservativeResize(keep);
+      run.pairs.modes.conservativeResize(n, keep);
+    }
+    EigenPairs fresh = verified_pairs(inverse, sigma, M, locked, std::move(run.pairs), n_rejected);
     if (n_rejected > 0) {
-      log("rejected ", n_rejected, " Ritz pair(s): duplicate of a locked mode or residual > ",
-          kResidualLimit);
+      log("rejected ", n_rejected, " Ritz pair(s): duplicate of a locked mode or shift-invert "
+          "residual > ", kShiftInvertResidualLimit);
       last_run_converged = false;
     }
     EigenPairs candidates = merge_sorted(locked, std::move(fresh), n);
@@ -1199,6 +1299,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   // --- 5. Normalise, residuals, status ----------------------------------------------------------
   const Index kept = std::min(accepted_count, accepted.size());
   result.omega2 = accepted.omega2.head(kept);
+  set_shift_invert_residuals(result, accepted, kept);
   accepted.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
   result.modes = std::move(accepted.modes);
   mass_normalise(M, result.modes);
@@ -1253,6 +1354,18 @@ void compute_modal_residuals(const SparseMatrix& K, const SparseMatrix& M, Modal
                                                 std::abs(result.shift_omega2), &gram_error);
   result.max_residual = n_modes > 0 ? result.relative_residual.maxCoeff() : 0.0;
   result.max_orthogonality_error = gram_error;
+}
+
+Eigen::VectorXd shift_invert_residuals(const SparseMatrix& K, const SparseMatrix& M, double sigma,
+                                       const Eigen::VectorXd& omega2,
+                                       const Eigen::MatrixXd& modes) {
+  CARBODY_REQUIRE(modes.cols() == omega2.size() && modes.rows() == K.rows(),
+                  "shift_invert_residuals: " << modes.rows() << "x" << modes.cols() << " modes for "
+                                             << omega2.size() << " eigenvalues and " << K.rows()
+                                             << " equations");
+  CholmodShiftInvert inverse(K, M);
+  inverse.set_shift(sigma);
+  return shift_invert_residuals_with(inverse, M, sigma, omega2, modes);
 }
 
 }  // namespace carbody

@@ -104,6 +104,11 @@ struct ModalResult {
   bool capped = false;        ///< true when max_modes bound before fmax
   Eigen::VectorXd relative_residual;  ///< ‖Kφ − ω²Mφ‖ / ‖Kφ‖ per mode (‖Mφ‖ω² if Kφ ≈ 0)
   double max_residual = 0.0;
+  /// ‖Cφ − θφ‖_M / (θ‖φ‖_M) per mode, C = (K − σM)⁻¹M, θ = 1/(ω² − σ): the acceptance measure
+  /// (≤ 1e-8). The relative residual above is reported too, but on fine shell meshes it has a
+  /// roundoff floor that grows with refinement (~1e-6 at 3.7M DOF; modal_solver.cpp).
+  Eigen::VectorXd shift_invert_residual;
+  double max_shift_invert_residual = 0.0;
   double max_orthogonality_error = 0.0;  ///< max |ΦᵀMΦ − I|
   double shift_omega2 = 0.0;  ///< σ used for shift-invert
   int n_requested = 0;        ///< modes requested in the final attempt
@@ -121,6 +126,13 @@ struct ModalResult {
 
 /// Solves the band problem described above. Never throws for a numerical outcome: see `status`.
 ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& options);
+
+/// Shift-invert residuals ρ = ‖Cφ − θφ‖_M / (θ‖φ‖_M), C = (K − σM)⁻¹M, θ = 1/(ω² − σ), of given
+/// pairs (columns of `modes`), with a CHOLMOD factor of K − σM (σ below the spectrum, K − σM SPD;
+/// NumericalError otherwise). For an exact eigenvector of eigenvalue λ paired with a value ω²,
+/// ρ = |ω² − λ| / (λ − σ).
+Eigen::VectorXd shift_invert_residuals(const SparseMatrix& K, const SparseMatrix& M, double sigma,
+                                       const Eigen::VectorXd& omega2, const Eigen::MatrixXd& modes);
 
 /// Relative residuals ‖Kφ − ω²Mφ‖/‖Kφ‖ and the M-orthonormality error of computed pairs.
 void compute_modal_residuals(const SparseMatrix& K, const SparseMatrix& M, ModalResult& result);

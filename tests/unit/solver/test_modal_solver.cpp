@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -103,6 +105,8 @@ TEST(ModalSolver, EveryEigensolverAndAMemoryBoundBasisGiveTheAnalyticBand) {
     expect_matches_analytic(result, analytic, 30, 1e-9, 0.0);
     EXPECT_LT(result.max_residual, 1e-8);
     EXPECT_LT(mass_orthonormality_error(M, result.modes), 1e-8);
+    ASSERT_EQ(result.shift_invert_residual.size(), 30);
+    EXPECT_LE(result.max_shift_invert_residual, 1e-8);
   }
 }
 
@@ -436,6 +440,31 @@ TEST(ModalSolver, ResidualsOfAnalyticPairsAndOfAPerturbedEigenvalue) {
   compute_modal_residuals(K, M, pairs);
   EXPECT_NEAR(pairs.relative_residual[2], 0.01 / 1.01, 1e-12);
   EXPECT_NEAR(pairs.max_residual, 0.01 / 1.01, 1e-12);
+}
+
+TEST(ModalSolver, ShiftInvertResidualOfAnExactModeWithAPerturbedValueIsAnalytic) {
+  // Exact eigenvector φ of eigenvalue λ paired with ω² = λ(1 + δ): C φ = φ/(λ − σ), so
+  // ρ = |ω² − λ| / (λ − σ) = λδ/(λ − σ); δ = 0 gives roundoff only.
+  const int n = 200;
+  const double k = 1e6, m = 1.0;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
+  const SparseMatrix M = test::lumped_mass(n, m);
+  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, m);
+  Eigen::MatrixXd modes(n, 3);
+  Eigen::VectorXd exact(3), perturbed(3);
+  const double sigma = -0.25 * analytic[0];
+  const double delta = 1e-4;
+  for (int j = 0; j < 3; ++j) {
+    modes.col(j) = test::fixed_free_chain_mode(n, j + 1);
+    exact[j] = analytic[static_cast<std::size_t>(j)];
+    perturbed[j] = exact[j] * (1.0 + delta);
+  }
+  const Eigen::VectorXd rho_exact = shift_invert_residuals(K, M, sigma, exact, modes);
+  const Eigen::VectorXd rho = shift_invert_residuals(K, M, sigma, perturbed, modes);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LT(rho_exact[j], 1e-10) << "mode " << j + 1;
+    EXPECT_NEAR(rho[j], exact[j] * delta / (exact[j] - sigma), 1e-9) << "mode " << j + 1;
+  }
 }
 
 TEST(ModalSolver, StatusNames) {
