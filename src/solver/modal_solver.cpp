@@ -1175,6 +1175,8 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   };
 
   bool used_dense = false;
+  bool block_failed = false;      // a block Krylov–Schur run failed: retries use Spectra
+  bool spectra_fallback = false;  // Spectra ran although a block size was asked for
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     result.n_attempts = attempt;
     const Index n_locked = locked.size();
@@ -1246,9 +1248,17 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
     const unsigned seed = 20240u + static_cast<unsigned>(attempt);
 
     LanczosRun run;
-    if (options.block_size > 0 && !whole_space)
-      run = run_block(inverse, M, locked.modes, nev, sigma, seed, options, log);
-    if (options.block_size == 0 || whole_space || run.no_room) {
+    // The block basis must leave most of the space outside it: on small problems (a basis of
+    // more than half the DOFs) the block iteration runs into rank-deficient blocks while
+    // Spectra's smaller single-vector basis is exact to roundoff.
+    const bool block_fits =
+        options.block_size > 0 &&
+        2 * (block_basis_columns(nev, options.block_size, n, options.max_basis_gb) +
+             options.block_size + n_locked) <= n;
+    const bool use_block = block_fits && !whole_space && !block_failed;
+    if (use_block) run = run_block(inverse, M, locked.modes, nev, sigma, seed, options, log);
+    if (!use_block || run.no_room) {
+      if (options.block_size > 0) spectra_fallback = true;
       // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).
       DeflatedShiftInvert<CholmodShiftInvert> deflated(inverse, M, locked.modes, sigma);
       Eigen::VectorXd start = start_vector(n, seed);
@@ -1275,6 +1285,10 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
       run.pairs.modes.conservativeResize(n, keep);
     }
     EigenPairs fresh = verified_pairs(inverse, sigma, M, locked, std::move(run.pairs), n_rejected);
+    // A block run that did not converge or returned pairs failing the check: the retries use
+    // Spectra's single-vector Lanczos instead (seen with a nearly massless structure, M almost
+    // singular, where the block basis loses M-orthogonality).
+    if (use_block && !run.no_room && (!run.all_converged || n_rejected > 0)) block_failed = true;
     if (n_rejected > 0) {
       log("rejected ", n_rejected, " Ritz pair(s): duplicate of a locked mode or shift-invert "
           "residual > ", kShiftInvertResidualLimit);
@@ -1290,6 +1304,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   }
   result.n_operator_applications = static_cast<int>(inverse.n_solves());
   result.eigensolver = used_dense ? "dense" : eigensolver_name(options);
+  if (!used_dense && spectra_fallback) result.eigensolver += " (Spectra Lanczos fallback)";
   result.capped = capped;
   result.sturm_count = certified_count;
   result.sturm_shift_omega2 = certified_shift;

@@ -149,7 +149,7 @@ class Run {
     orthogonalise(W, MW, 0, nullptr, reference);
     m_project_twice = false;
     Eigen::MatrixXd R;
-    const bool ok = orthonormalise_block(W, MW, 0, reference, R);
+    const bool ok = orthonormalise_block(inverse, W, MW, 0, reference, R);
     result.orthogonalise_seconds += seconds_since(clock);
     return ok;
   }
@@ -209,7 +209,7 @@ class Run {
     m_MU_previous.swap(m_MU);  // M U becomes M U₋; m_MU receives M Q
     Eigen::MatrixXd R;
     const bool ok = cholesky_qr(W, MW, m + m_p, reference, R) ||
-                    orthonormalise_block(W, MW, m + m_p, reference, R);
+                    orthonormalise_block(inverse, W, MW, m + m_p, reference, R);
     result.orthogonalise_seconds += seconds_since(clock);
     if (!ok) return false;
     m_H.block(m + m_p, m, m_p, m_p) = R;
@@ -354,7 +354,8 @@ class Run {
   /// dest+p] and M Q to m_MU. A column whose M-norm fell below kDependent of its `reference`
   /// norm carries no new direction: it is replaced by a random vector orthogonal to D, V and the
   /// previous columns, with a zero row in R. Returns false on breakdown.
-  bool orthonormalise_block(Eigen::MatrixXd& W, Eigen::MatrixXd& MW, Index dest,
+  template <typename Operator>
+  bool orthonormalise_block(const Operator& inverse, Eigen::MatrixXd& W, Eigen::MatrixXd& MW, Index dest,
                             const Eigen::VectorXd& reference, Eigen::MatrixXd& R) {
     constexpr double kDependent = 1e-8;
     R = Eigen::MatrixXd::Zero(m_p, m_p);
@@ -374,18 +375,24 @@ class Run {
         m_V.col(dest + i) = W.col(i) / norm;
         m_MU.col(i) = MW.col(i) / norm;
         R(i, i) = norm;
-      } else if (!random_direction(dest, i)) {
+      } else if (!random_direction(inverse, dest, i)) {
         return false;
       }
     }
     return true;
   }
 
-  /// Random unit vector M-orthogonal to D, V[:, 0:dest+i], into V[:, dest+i] and m_MU(:, i).
-  bool random_direction(Index dest, Index i) {
-    Eigen::MatrixXd w(m_n, 1);
-    fill_random(w, m_generator);
+  /// Random unit vector M-orthogonal to D, V[:, 0:dest+i], into V[:, dest+i] and m_MU(:, i). As
+  /// the start block, the new direction is C applied to a random vector: a raw random vector
+  /// would bring O(1) components along the stiffest modes into the basis, which then stay in the
+  /// Ritz vectors and spoil ‖Kφ − ω²Mφ‖ (see start()).
+  template <typename Operator>
+  bool random_direction(const Operator& inverse, Index dest, Index i) {
+    Eigen::MatrixXd random(m_n, 1);
+    fill_random(random, m_generator);
     Eigen::MatrixXd mw(m_n, 1);
+    symmetric_lower_product(m_M, random, mw);
+    Eigen::MatrixXd w = inverse.solve(mw);
     Eigen::VectorXd reference(1);
     m_project_twice = true;
     orthogonalise(w, mw, dest + i, nullptr, reference);
