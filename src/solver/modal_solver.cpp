@@ -119,6 +119,16 @@ constexpr double kOrthogonalityLimit = 1e-6;
 /// Columns per block in the residual check: bounds the work matrices to n × kResidualBlock.
 constexpr Index kResidualBlock = 32;
 
+/// Columns per block of the checks made while a factor is alive (verified_pairs,
+/// shift_invert_residuals_with): kResidualBlock, but each n × width work matrix (about ten of
+/// them with the product buffers and the solve's temporaries) held to ~240 MB. At 3.68M DOF the
+/// 32-column blocks took the paper-size coach from 20.2 GB (Krylov phase) to a 22.7 GB peak.
+Index verification_block_width(Index n) {
+  constexpr double kWorkMatrixBytes = 2.4e8;
+  const Index width = static_cast<Index>(kWorkMatrixBytes / (8.0 * std::max<Index>(n, 1)));
+  return std::clamp<Index>(width, 8, kResidualBlock);
+}
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -472,7 +482,7 @@ void keep_columns(EigenPairs& pairs, const std::vector<Index>& keep) {
 /// Shift-invert residuals ρ_i = ‖C φ_i − θ_i φ_i‖_M / (|θ_i| ‖φ_i‖_M) of pairs (ω²_i, φ_i), with
 /// C = (K − σM)⁻¹ M and θ_i = 1/(ω²_i − σ): the residual the Lanczos iterations converge (in the
 /// same M-norm; Ericsson & Ruhe 1980), computed with the operator's factor, blockwise (one block
-/// solve and two M products per kResidualBlock columns). Unlike ‖Kφ − ω²Mφ‖ it is not amplified
+/// solve and two M products per verification_block_width columns). Unlike ‖Kφ − ω²Mφ‖ it is not amplified
 /// by roundoff components along the stiffest modes (C damps them by their θ ≈ 0), so it measures
 /// convergence also on meshes with millions of DOF.
 template <typename Inverse>
@@ -482,8 +492,9 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
   const Index count = omega2.size();
   Eigen::VectorXd rho(count);
   Eigen::MatrixXd mass_block, residual_block;
-  for (Index first = 0; first < count; first += kResidualBlock) {
-    const Index width = std::min(kResidualBlock, count - first);
+  const Index block_width = verification_block_width(M.rows());
+  for (Index first = 0; first < count; first += block_width) {
+    const Index width = std::min(block_width, count - first);
     const auto block = modes.middleCols(first, width);
     mass_block.resize(block.rows(), width);
     symmetric_lower_product(M, block, mass_block);
@@ -514,7 +525,7 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
 ///  - a pair whose shift-invert residual ρ exceeds kShiftInvertResidualLimit is dropped:
 ///    convergence flags can be stale when a run stops on max_iterations, and a wrong pair must
 ///    neither be counted nor deflated. ρ is computed with `inverse`, the factor of the run at σ.
-/// Blockwise (kResidualBlock columns, BLAS-3 against the locked modes) and in place: `pairs` is
+/// Blockwise (verification_block_width columns, BLAS-3 against the locked modes) and in place: `pairs` is
 /// consumed, the accepted ones are returned in its storage with their ρ.
 template <typename Inverse>
 EigenPairs verified_pairs(const Inverse& inverse, double sigma, const SparseMatrix& M,
@@ -522,8 +533,9 @@ EigenPairs verified_pairs(const Inverse& inverse, double sigma, const SparseMatr
   const Index count = pairs.size();
   std::vector<Index> keep;
   Eigen::MatrixXd mass_block;
-  for (Index first = 0; first < count; first += kResidualBlock) {
-    const Index width = std::min(kResidualBlock, count - first);
+  const Index block_width = verification_block_width(M.rows());
+  for (Index first = 0; first < count; first += block_width) {
+    const Index width = std::min(block_width, count - first);
     auto block = pairs.modes.middleCols(first, width);
     mass_block.resize(block.rows(), width);
     for (int pass = 0; pass < 2 && locked.size() > 0; ++pass) {

@@ -66,7 +66,7 @@ def time_report(path):
 
 
 def ccx_frequencies(path):
-    """Cycles/time column of the last EIGENVALUE OUTPUT table of a ccx .dat file (as run.sh)."""
+    """Cycles/time column of the last EIGENVALUE OUTPUT table of a ccx .dat file (also used by run.sh)."""
     lines = open(path).read().splitlines()
     starts = [i for i, l in enumerate(lines) if "E I G E N V A L U E   O U T P U T" in l]
     if not starts:

@@ -61,24 +61,14 @@ for model in "${models[@]}"; do
 done
 
 ccx_version="$( (ccx -v 2> /dev/null || true) | grep -i version | head -1 | sed "s/^ *//" || true)"
-python3 - "$work" "$tolerance" "$ccx_version" "$informational" "${models[@]}" << 'PYTHON'
-import json, re, sys
+python3 - "$here" "$work" "$tolerance" "$ccx_version" "$informational" "${models[@]}" << 'PYTHON'
+import json, sys
 
-work, tolerance, version, informational, models = (sys.argv[1], float(sys.argv[2]), sys.argv[3],
-                                                  sys.argv[4].split(), sys.argv[5:])
+here, work, tolerance, version, informational, models = (sys.argv[1], sys.argv[2], float(sys.argv[3]),
+                                                        sys.argv[4], sys.argv[5].split(), sys.argv[6:])
+sys.path.insert(0, here)
+from coach_vs_ccx import ccx_frequencies  # the .dat eigenvalue-table parser, one copy
 
-def ccx_frequencies(path):
-    """Cycles/time column of the last EIGENVALUE OUTPUT table of a ccx .dat file."""
-    lines = open(path).read().splitlines()
-    starts = [i for i, l in enumerate(lines) if "E I G E N V A L U E   O U T P U T" in l]
-    values = []
-    for line in lines[starts[-1] + 1:]:
-        fields = line.split()
-        if len(fields) == 5 and re.fullmatch(r"\d+", fields[0]):
-            values.append(float(fields[3]))
-        elif values and not line.strip():
-            break
-    return values
 
 print(f"CalculiX: {version or 'ccx'}; tolerance {100 * tolerance:g} %\n")
 print("| model | mode | reference = CalculiX [Hz] | carbody [Hz] | error |")
