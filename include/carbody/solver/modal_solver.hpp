@@ -44,8 +44,8 @@ struct ModalOptions {
   int max_modes = 300;        ///< safety cap on the number of modes
   /// Shift σ = −(2π shift_fraction fmax)² [rad²/s²] for the shift-invert factorisation.
   double shift_fraction = 0.1;
-  double tolerance = 1e-10;   ///< Spectra relative convergence tolerance
-  int max_iterations = 1000;  ///< Spectra restarts
+  double tolerance = 1e-10;   ///< Krylov convergence: ‖Cx − θx‖_M ≤ tolerance·|θ| per Ritz pair
+  int max_iterations = 1000;  ///< restarts per Lanczos run
   int max_attempts = 3;       ///< subspace enlargements after a Sturm mismatch
   bool verbose = true;        ///< progress on stderr
   /// Spectrum slicing (see above): used when allowed and the number of modes wanted exceeds
@@ -66,14 +66,14 @@ struct ModalOptions {
 enum class ModalStatus {
   Converged,            ///< all modes found, certificate holds
   SturmMismatch,        ///< modes found ≠ Sturm count after all retries
-  NotConverged,         ///< Spectra did not converge
+  NotConverged,         ///< the Lanczos iteration did not converge, or the pairs fail the check
   FactorizationFailed,  ///< K − σM not positive definite, or MUMPS failed
 };
 const char* to_string(ModalStatus status);
 
 struct ModalTimings {
   double factorize = 0.0;  ///< CHOLMOD analyse + factorise [s]
-  double lanczos = 0.0;    ///< Spectra iterations [s]
+  double lanczos = 0.0;    ///< Lanczos (block Krylov–Schur or Spectra) iterations [s]
   double sturm = 0.0;      ///< MUMPS inertia counts [s] (count-only; a slice boundary's
                            ///< MUMPS factorisation is also its operator and goes to factorize)
 };

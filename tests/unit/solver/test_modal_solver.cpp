@@ -467,6 +467,26 @@ TEST(ModalSolver, ShiftInvertResidualOfAnExactModeWithAPerturbedValueIsAnalytic)
   }
 }
 
+TEST(ModalSolver, SmallProblemsFallBackToSpectraAndTheResultSaysWhichSolverRan) {
+  // The block basis (2.5 nev + 2p columns) must stay below half the space: 200 DOF with 30 modes
+  // go to Spectra's single-vector Lanczos, 1000 DOF to the block Krylov–Schur; both certified.
+  const double k = 1e6, m = 1.0;
+  for (const int n : {200, 1000}) {
+    const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
+    const SparseMatrix M = test::lumped_mass(n, m);
+    const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, m);
+    const double fmax = test::hz_between(analytic[29], analytic[30]);
+    const ModalResult result = solve_modal_band(K, M, quiet_options(fmax));
+    EXPECT_EQ(result.status, ModalStatus::Converged) << result.message;
+    expect_matches_analytic(result, analytic, 30, 1e-9, 0.0);
+    if (n == 200) {
+      EXPECT_EQ(result.eigensolver, "block Krylov-Schur, p = 8 (Spectra Lanczos fallback)");
+    } else {
+      EXPECT_EQ(result.eigensolver, "block Krylov-Schur, p = 8");
+    }
+  }
+}
+
 TEST(ModalSolver, StatusNames) {
   EXPECT_STREQ(to_string(ModalStatus::Converged), "converged");
   EXPECT_STREQ(to_string(ModalStatus::SturmMismatch), "sturm_mismatch");
