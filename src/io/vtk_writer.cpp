@@ -243,8 +243,8 @@ void write_grid_atomically(vtkUnstructuredGrid* grid, const std::string& path) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary, not base64
   writer->SetCompressorTypeToZLib();
-  // zlib level 1: mode shapes compress nearly as well as at VTK's default level 5 and several
-  // times faster (the VTK files are a large part of the output time at millions of DOF).
+  // zlib level 1 (VTK's default is 5): the fastest zlib level, for the output time at millions of
+  // DOF (74 s for 71 modes at 3.68M DOF with level 1; the gain over level 5 was not measured).
   writer->SetCompressionLevel(1);
   writer->SetHeaderTypeToUInt64();  // blocks of arrays larger than 4 GB stay addressable
   writer->SetIdTypeToInt32();       // connectivity and offsets: half the size of vtkIdType

@@ -578,9 +578,15 @@ Index slice_size_of(const ModalOptions& options) {
 }
 
 /// Pairs of `pairs` with ω² > limit (ascending input, ascending output).
-EigenPairs pairs_above(const EigenPairs& pairs, double limit) {
+/// Index of the first pair with ω² > limit (ascending pairs), size() when there is none.
+Index first_above(const EigenPairs& pairs, double limit) {
   Index first = 0;
   while (first < pairs.size() && !(pairs.omega2[first] > limit)) ++first;
+  return first;
+}
+
+EigenPairs pairs_above(const EigenPairs& pairs, double limit) {
+  const Index first = first_above(pairs, limit);
   EigenPairs above;
   above.omega2 = pairs.omega2.tail(pairs.size() - first);
   above.modes = pairs.modes.rightCols(pairs.size() - first);
@@ -800,18 +806,12 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     Index nev = target + margin;
     for (;;) {
       run_slice(first, shift, keep_above, deflate_above, nev, seed(record.n_runs), record);
-      struct {
-        Eigen::VectorXd omega2;
-      } fresh;  // the values above b_k (the modes are not needed to place the boundary)
-      {
-        Index first_above = 0;
-        while (first_above < found.size() && !(found.omega2[first_above] > keep_above))
-          ++first_above;
-        fresh.omega2 = found.omega2.tail(found.size() - first_above);
-      }
-      const Index F = fresh.omega2.size();
+      // The values above b_k (the modes are not needed to place the boundary).
+      const Eigen::VectorXd fresh_omega2 =
+          found.omega2.tail(found.size() - first_above(found, keep_above));
+      const Index F = fresh_omega2.size();
       Index below_fmax = 0;
-      while (below_fmax < F && fresh.omega2[below_fmax] <= omega2_max) ++below_fmax;
+      while (below_fmax < F && fresh_omega2[below_fmax] <= omega2_max) ++below_fmax;
       if (F > below_fmax || below_fmax >= Index{n_band} - count_lower) {
         at_fmax = true;
         break;
@@ -824,7 +824,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
       Index best = 0;
       double best_gap = 0.0;
       for (Index j = lo; j <= hi; ++j) {
-        const double a = fresh.omega2[j - 1], b = fresh.omega2[j];
+        const double a = fresh_omega2[j - 1], b = fresh_omega2[j];
         const double gap = (b - a) / std::max({std::abs(a), std::abs(b), scale});
         if (gap > best_gap) {
           best_gap = gap;
@@ -832,7 +832,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
         }
       }
       if (best > 0 && best_gap > kClusterRelativeGap) {
-        upper = 0.5 * (fresh.omega2[best - 1] + fresh.omega2[best]);
+        upper = 0.5 * (fresh_omega2[best - 1] + fresh_omega2[best]);
         break;
       }
       if (record.n_runs >= options.max_attempts) {
@@ -1289,10 +1289,8 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
       // Pairs far above the band are dropped before the verification (each costs a share of a
       // block solve there): the lowest `margin` above ω²max stay, for a cluster at fmax and as
       // deflation for a retry.
-      Index above = 0;
-      Index keep = 0;
-      while (keep < run.pairs.size() && (run.pairs.omega2[keep] <= omega2_max || above++ < margin))
-        ++keep;
+      const Index in_band = first_above(run.pairs, omega2_max);
+      const Index keep = std::min(run.pairs.size(), in_band + margin);
       run.pairs.omega2.conservativeResize(keep);
       run.pairs.modes.conservativeResize(n, keep);
     }
