@@ -31,6 +31,7 @@ find_package(BLAS REQUIRED)  # OpenBLAS as the active libblas.so.3 (tools/instal
 add_library(carbody_core
   src/core/dense_blas.cpp
   src/core/sparse_product.cpp
+  src/core/huge_pages.cpp
   src/mesh/mesh.cpp
   src/model/model.cpp
   src/model/point_reference.cpp

@@ -1,6 +1,7 @@
 // carbody command-line interface: parses arguments, calls the pipeline, maps errors to exit codes
 // (0 ok, 2 bad input, 3 numerical failure).
 #include <carbody/core/error.hpp>
+#include <carbody/core/huge_pages.hpp>
 #include <carbody/dva/dva_pipeline.hpp>
 #include <carbody/pipeline/export_pipeline.hpp>
 #include <carbody/pipeline/fe_dva.hpp>
@@ -14,6 +15,7 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
+  carbody::restart_with_huge_pages(argv);  // large arrays on 2 MiB pages (core/huge_pages.hpp)
   CLI::App app{"carbody: finite-element modal solver for railway car bodies"};
   app.require_subcommand(1);
 

@@ -10,6 +10,9 @@ extern "C" {
 void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
             const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
             const double* beta, double* c, const int* ldc);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
 }
 
 namespace carbody {
@@ -56,6 +59,18 @@ Eigen::MatrixXd gemm_tn(const ConstBlockRef& A, const ConstBlockRef& B) {
 
 void subtract_product(BlockRef C, const ConstBlockRef& A, const ConstBlockRef& B) {
   gemm(-1.0, A, false, B, false, 1.0, C);
+}
+
+void solve_upper_right(BlockRef X, const ConstBlockRef& U) {
+  CARBODY_REQUIRE(U.rows() == U.cols() && U.cols() == X.cols(),
+                  "solve_upper_right: X is " << X.rows() << "x" << X.cols() << ", U "
+                                             << U.rows() << "x" << U.cols());
+  if (X.rows() == 0 || X.cols() == 0) return;
+  const int m = blas_int(X.rows(), "rows"), n = blas_int(X.cols(), "columns");
+  const int lda = std::max(1, blas_int(U.outerStride(), "lda"));
+  const int ldb = std::max(1, blas_int(X.outerStride(), "ldb"));
+  const double one = 1.0;
+  dtrsm_("R", "U", "N", "N", &m, &n, &one, U.data(), &lda, X.data(), &ldb);
 }
 
 }  // namespace carbody

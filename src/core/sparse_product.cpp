@@ -17,41 +17,90 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 constexpr Index kMaxChunk = 16;      ///< columns per pass over A
 constexpr Index kQuadraticBlock = 32;  ///< columns per block in symmetric_quadratic_forms
 
-/// Y[:, first:first+w] = A X[:, first:first+w] through the row-major buffers of one thread.
-void chunk_product(const SparseMatrix& lower, const Eigen::Ref<const Eigen::MatrixXd>& X,
-                   Eigen::Ref<Eigen::MatrixXd> Y, Index first, Index w, RowMajorMatrix& x_rows,
-                   RowMajorMatrix& y_rows) {
-  const Index n = lower.rows();
-  x_rows = X.middleCols(first, w);
-  y_rows.setZero(n, w);
-  double own[kMaxChunk];
+/// y += A x over the stored columns [first_col, end_col) of the lower triangle of A, for
+/// row-major x, y (n × W; y only touched in rows ≥ first_col, so `y` may point W·first_col
+/// doubles before a buffer of the rows [first_col, n)): each stored entry a_ij (i > j) updates
+/// y_i += a_ij x_j and y_j += a_ij x_i, the diagonal once; entries above the diagonal are
+/// skipped. W is a compile-time width so that the row updates are vectorised.
+template <int W>
+void lower_product_rows(const SparseMatrix& lower, Index first_col, Index end_col,
+                        const double* x, double* y) {
   const int* outer = lower.outerIndexPtr();
   const int* inner = lower.innerIndexPtr();
   const double* values = lower.valuePtr();
-  const bool compressed = lower.isCompressed();
-  for (Index col = 0; col < lower.outerSize(); ++col) {
-    const double* x_col = x_rows.data() + col * w;
-    for (Index j = 0; j < w; ++j) own[j] = 0.0;
+  const int* non_zeros = lower.isCompressed() ? nullptr : lower.innerNonZeroPtr();
+  for (Index col = first_col; col < end_col; ++col) {
+    const double* x_col = x + col * W;
+    double own[W] = {};
     const Index begin = outer[col];
-    const Index end = compressed ? outer[col + 1] : begin + lower.innerNonZeroPtr()[col];
+    const Index end = non_zeros ? begin + non_zeros[col] : outer[col + 1];
     for (Index k = begin; k < end; ++k) {
       const Index row = inner[k];
       const double a = values[k];
-      if (row == col) {
-        for (Index j = 0; j < w; ++j) own[j] += a * x_col[j];
-      } else if (row > col) {
-        double* y_row = y_rows.data() + row * w;
-        const double* x_row = x_rows.data() + row * w;
-        for (Index j = 0; j < w; ++j) {
+      if (row > col) {
+        double* y_row = y + row * W;
+        const double* x_row = x + row * W;
+        for (int j = 0; j < W; ++j) {
           y_row[j] += a * x_col[j];
           own[j] += a * x_row[j];
         }
+      } else if (row == col) {
+        for (int j = 0; j < W; ++j) own[j] += a * x_col[j];
       }
     }
-    double* y_col = y_rows.data() + col * w;
-    for (Index j = 0; j < w; ++j) y_col[j] += own[j];
+    double* y_col = y + col * W;
+    for (int j = 0; j < W; ++j) y_col[j] += own[j];
   }
-  Y.middleCols(first, w) = y_rows;
+}
+
+/// Kernel widths: a pass of w columns runs at the next width 2, 4, 8 or 16 (zero padding
+/// columns cost arithmetic, not another pass over A).
+Index padded_width(Index w) {
+  for (Index width : {Index{2}, Index{4}, Index{8}})
+    if (w <= width) return width;
+  return kMaxChunk;
+}
+
+void lower_product_range(const SparseMatrix& lower, Index width, Index first_col, Index end_col,
+                         const double* x, double* y) {
+  switch (width) {
+    case 2: lower_product_rows<2>(lower, first_col, end_col, x, y); break;
+    case 4: lower_product_rows<4>(lower, first_col, end_col, x, y); break;
+    case 8: lower_product_rows<8>(lower, first_col, end_col, x, y); break;
+    default: lower_product_rows<16>(lower, first_col, end_col, x, y); break;
+  }
+}
+
+/// Column boundaries 0 = c_0 < … < c_T = n splitting the stored entries of A into T near-equal
+/// parts (fewer parts when A has fewer columns).
+std::vector<Index> entry_balanced_ranges(const SparseMatrix& lower, int parts) {
+  const Index n = lower.outerSize();
+  const int* outer = lower.outerIndexPtr();
+  const int* non_zeros = lower.isCompressed() ? nullptr : lower.innerNonZeroPtr();
+  auto entries_before = [&](Index col) -> double {  // exact for compressed storage
+    if (!non_zeros) return static_cast<double>(outer[col]);
+    return static_cast<double>(col == n ? outer[n - 1] + non_zeros[n - 1] : outer[col]);
+  };
+  const double total = entries_before(n);
+  std::vector<Index> bounds{0};
+  Index col = 0;
+  for (int t = 1; t < parts; ++t) {
+    const double target = total * t / parts;
+    while (col < n && entries_before(col) < target) ++col;
+    if (col > bounds.back() && col < n) bounds.push_back(col);
+  }
+  bounds.push_back(n);
+  return bounds;
+}
+
+/// Runs task(t) for t = 0 … T−1, on T − 1 new threads and the calling one.
+template <typename Task>
+void run_parallel(int T, const Task& task) {
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(T > 0 ? T - 1 : 0));
+  for (int t = 1; t < T; ++t) pool.emplace_back(task, t);
+  task(0);
+  for (auto& thread : pool) thread.join();
 }
 
 }  // namespace
@@ -63,37 +112,53 @@ void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const E
                   "symmetric_lower_product: A is " << lower.rows() << "x" << lower.cols() << ", X "
                                                    << X.rows() << "x" << X.cols() << ", Y "
                                                    << Y.rows() << "x" << Y.cols());
+  const Index n = lower.rows();
   const Index cols = X.cols();
-  if (cols == 0) return;
+  if (cols == 0 || n == 0) return;
   if (cols == 1) {
     Y.col(0).noalias() = lower.selfadjointView<Eigen::Lower>() * X.col(0);
     return;
   }
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (max_threads > 0) threads = std::min(threads, max_threads);
-  // Chunk width: all columns in one pass when a thread has at most kMaxChunk of them; at least
-  // 2 columns per chunk (a 1-column chunk streams A for one column, like Eigen).
-  const Index per_thread = (cols + threads - 1) / threads;
-  const Index width = std::clamp(per_thread, std::min<Index>(2, cols), kMaxChunk);
-  const Index n_chunks = (cols + width - 1) / width;
-  threads = static_cast<int>(std::min<Index>(threads, n_chunks));
-  std::atomic<Index> next{0};
-  auto worker = [&] {
-    RowMajorMatrix x_rows, y_rows;
-    for (Index chunk = next++; chunk < n_chunks; chunk = next++) {
-      const Index first = chunk * width;
-      chunk_product(lower, X, Y, first, std::min(width, cols - first), x_rows, y_rows);
-    }
-  };
-  if (threads <= 1) {
-    worker();
-    return;
+  // Thread t multiplies the columns [c_t, c_{t+1}) of the lower triangle into its own buffer of
+  // the rows [c_t, n) (the entries of column j update rows ≥ j only); the buffers are summed
+  // afterwards, row ranges in parallel. A is streamed once per pass of ≤ kMaxChunk columns.
+  const std::vector<Index> bounds = entry_balanced_ranges(lower, threads);
+  const int T = static_cast<int>(bounds.size()) - 1;
+  RowMajorMatrix x_rows;
+  std::vector<RowMajorMatrix> partial(static_cast<std::size_t>(T));
+  for (Index first = 0; first < cols; first += kMaxChunk) {
+    const Index w = std::min(kMaxChunk, cols - first);
+    const Index width = padded_width(w);
+    x_rows.resize(n, width);
+    run_parallel(T, [&](int t) {
+      const Index begin = n * t / T, rows = n * (t + 1) / T - begin;
+      x_rows.block(begin, 0, rows, w) = X.block(begin, first, rows, w);
+      if (width > w) x_rows.block(begin, w, rows, width - w).setZero();
+    });
+    run_parallel(T, [&](int t) {
+      const Index c0 = bounds[static_cast<std::size_t>(t)];
+      RowMajorMatrix& y = partial[static_cast<std::size_t>(t)];
+      y.setZero(n - c0, width);
+      lower_product_range(lower, width, c0, bounds[static_cast<std::size_t>(t) + 1],
+                          x_rows.data(), y.data() - c0 * width);
+    });
+    run_parallel(T, [&](int t) {
+      // Rows [begin, begin + rows) of the sum: buffer s holds rows ≥ c_s.
+      const Index begin = n * t / T, end = n * (t + 1) / T;
+      for (int s = 0; s < T; ++s) {
+        const Index c0 = bounds[static_cast<std::size_t>(s)];
+        const Index from = std::max(begin, c0);
+        if (from >= end) continue;
+        const auto part = partial[static_cast<std::size_t>(s)].block(from - c0, 0, end - from, w);
+        if (s == 0)  // c_0 = 0: buffer 0 holds every row
+          Y.block(from, first, end - from, w) = part;
+        else
+          Y.block(from, first, end - from, w) += part;
+      }
+    });
   }
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads - 1));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
 }
 
 Eigen::MatrixXd symmetric_lower_product(const SparseMatrix& lower,

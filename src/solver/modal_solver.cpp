@@ -17,7 +17,9 @@
 ///     nev = N + margin (max(N/10, 4)): the last wanted Ritz value converges at a rate set by its
 ///     gap to the first unwanted one; with the margin the band-edge modes (N−1, N) are no longer
 ///     the last wanted ones and converge to full accuracy, and a cluster straddling fmax is
-///     resolved. The margin modes above fmax are computed and dropped.
+///     resolved. The margin modes above fmax are computed and dropped; the block eigensolver stops
+///     as soon as the N lowest have converged (the margin ones need not: BlockKrylovSchurOptions::
+///     required).
 ///     ncv = max(2·nev + 1, nev + 20) (ARPACK's recommended ncv ≥ 2·nev), capped at n.
 ///  3. Certificate: the number of computed pairs with ω² ≤ ω²max must equal N. Together with small
 ///     residuals (each is an eigenpair: the shift-invert residual ρ = ‖Cφ − θφ‖_M/(θ‖φ‖_M) ≤ 1e-8,
@@ -276,16 +278,18 @@ Index block_basis_columns(Index nev, Index p, Index n, double max_basis_gb) {
 
 /// One block Krylov–Schur run (block_krylov_schur.hpp) on the factor `inverse` at `shift`, wanted
 /// side above the shift, with `deflated` projected out; the converged pairs as ω² = shift + 1/θ
-/// (ascending). `no_room` when the basis and the deflated vectors would not fit in the space.
+/// (ascending). The run ends when the `required` pairs nearest above the shift have converged
+/// (0: all nev). `no_room` when the basis and the deflated vectors would not fit in the space.
 template <typename Inverse>
 LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M,
-                     const Eigen::MatrixXd& deflated, Index nev, double shift, unsigned seed,
-                     const ModalOptions& options, const ProgressLog& log) {
+                     const Eigen::MatrixXd& deflated, Index nev, Index required, double shift,
+                     unsigned seed, const ModalOptions& options, const ProgressLog& log) {
   LanczosRun run;
   const Index n = M.rows();
   BlockKrylovSchurOptions block;
   block.block_size = options.block_size;
   block.nev = nev;
+  block.required = required;
   block.ncv = block_basis_columns(nev, block.block_size, n, options.max_basis_gb);
   block.tolerance = options.tolerance;
   block.max_restarts = options.max_iterations;
@@ -293,14 +297,14 @@ LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M,
   block.side = SpectrumSide::Above;
   const auto start_clock = Clock::now();
   block.on_cycle = [&](int cycle, Index converged, Index wanted) {
-    log("  cycle ", cycle + 1, ": ", converged, " of ", wanted, " wanted Ritz pairs converged, ",
+    log("  cycle ", cycle + 1, ": ", converged, " of ", wanted, " required Ritz pairs converged, ",
         seconds_since(start_clock), " s");
   };
   if (block.ncv + block.block_size + deflated.cols() > n) {
     run.no_room = true;
     return run;
   }
-  log("block Krylov-Schur: nev=", nev, ", ncv=", block.ncv, ", block ", block.block_size, ", ",
+  log("block Krylov-Schur: nev=", nev, " (", required > 0 ? required : nev, " required), ncv=", block.ncv, ", block ", block.block_size, ", ",
       deflated.cols(), " deflated");
   BlockKrylovSchurResult block_run;
   try {
@@ -722,8 +726,9 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     if (options.block_size > 0) {
       // Block Krylov–Schur: the wanted side is above the shift (θ > 0 ⇔ ω² > σ), the modes below
       // b_k are already certified.
-      run = first ? run_block(cholmod, M, deflation.modes, nev, shift, seed, options, log)
-                  : run_block(mumps, M, deflation.modes, nev, shift, seed, options, log);
+      // All nev must converge here: the modes beyond the target place the next slice boundary.
+      run = first ? run_block(cholmod, M, deflation.modes, nev, nev, shift, seed, options, log)
+                  : run_block(mumps, M, deflation.modes, nev, nev, shift, seed, options, log);
       if (run.no_room) {
         last_run_converged = false;
         return 0;
@@ -1268,7 +1273,9 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
         2 * (block_basis_columns(nev, options.block_size, n, options.max_basis_gb) +
              options.block_size + n_locked) <= n;
     const bool use_block = block_fits && !whole_space && !block_failed;
-    if (use_block) run = run_block(inverse, M, locked.modes, nev, sigma, seed, options, log);
+    // The `need` lowest modes must converge; the margin modes above them need not (see
+    // BlockKrylovSchurOptions::required): the certificate checks the count in the band.
+    if (use_block) run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
     if (!use_block || run.no_room) {
       if (options.block_size > 0) spectra_fallback = true;
       // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).

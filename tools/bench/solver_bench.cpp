@@ -21,6 +21,7 @@
 ///            16-vector block solve.
 /// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]).
 #include <carbody/assembly/assembler.hpp>
+#include <carbody/core/huge_pages.hpp>
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/io/modal_output.hpp>
 #include <carbody/io/vtk_writer.hpp>
@@ -67,6 +68,7 @@ int usage() {
 
 int main(int argc, char** argv) {
   using namespace carbody;
+  restart_with_huge_pages(argv);  // as the carbody CLI (core/huge_pages.hpp)
   if (argc < 2) return usage();
   const std::string path = argv[1];
   double fmax = -1.0;

@@ -27,4 +27,9 @@ Eigen::MatrixXd gemm_tn(const ConstBlockRef& A, const ConstBlockRef& B);
 /// C ← C − A B (e.g. W ← W − V c).
 void subtract_product(BlockRef C, const ConstBlockRef& A, const ConstBlockRef& B);
 
+/// X ← X U⁻¹ for an upper-triangular U (dtrsm; only the upper triangle of U is read), e.g. the
+/// Cholesky QR step W ← W R⁻¹ on an n × p block (Eigen's triangular solve on the right of a
+/// 614k × 8 block took 9 ms, dtrsm 2 ms).
+void solve_upper_right(BlockRef X, const ConstBlockRef& U);
+
 }  // namespace carbody

@@ -27,7 +27,10 @@
 /// Deflation: the columns of D (M-orthonormal, approximate eigenvectors, e.g. modes found by an
 /// adjacent slice) are projected out of every new block, so their eigenvalues are never found
 /// again; C is M-self-adjoint, so this keeps the other eigenpairs unchanged.
-/// Memory: the basis is n × (ncv + block_size) plus three n × block_size work blocks, whatever
+///  - Stopping: when the `required` most wanted pairs have converged (BlockKrylovSchurOptions::
+///    required), tested at every full basis and, after the first restart, after every block.
+/// Memory: the basis is n × (ncv + block_size) plus two n × block_size blocks (M U, M U₋; the new
+/// block is formed in its basis columns, M W in the freed M U₋ buffer) and the solve's own, whatever
 /// the number of modes the caller collects over several runs.
 /// Wanted side: Above = θ > 0, largest first (ω² just above σ); Below = θ < 0, most negative first
 /// (ω² just below σ).
@@ -59,14 +62,21 @@ enum class SpectrumSide {
 };
 
 struct BlockKrylovSchurOptions {
-  Eigen::Index nev = 1;         ///< wanted Ritz pairs
+  Eigen::Index nev = 1;         ///< wanted Ritz pairs (kept at every thick restart)
+  /// The run stops when the `required` most wanted pairs have converged (0: all nev). A caller
+  /// that knows how many eigenvalues it needs (a Sturm count) asks for nev = required + margin:
+  /// the margin pairs sharpen the band-edge ones (their gap to the unwanted part) without having
+  /// to converge themselves — the margin pairs, nearest the dense unwanted part of the spectrum,
+  /// are the slowest, and waiting for them cost a full restart cycle on the coach models.
+  Eigen::Index required = 0;
   Eigen::Index ncv = 0;         ///< basis size (columns); needs nev + block_size ≤ ncv
   Eigen::Index block_size = 8;  ///< vectors per block solve (p)
   double tolerance = 1e-10;     ///< converged when ‖C x − θ x‖_M ≤ tolerance·|θ|
   int max_restarts = 1000;      ///< thick restarts after the first expansion
   unsigned seed = 1;            ///< start block (deterministic)
   SpectrumSide side = SpectrumSide::Above;
-  /// Called after each Rayleigh–Ritz (cycle number from 0, wanted pairs converged so far, nev):
+  /// Called after each Rayleigh–Ritz (cycle number from 0, required pairs converged so far,
+  /// required):
   /// progress for the caller's log, at millions of DOF a cycle takes minutes. May be empty.
   std::function<void(int cycle, Eigen::Index converged, Eigen::Index nev)> on_cycle;
 };
@@ -77,7 +87,7 @@ struct BlockKrylovSchurResult {
   /// see Run::ritz_vectors).
   Eigen::VectorXd theta;
   Eigen::MatrixXd vectors;
-  bool converged = false;  ///< the nev most wanted Ritz pairs all converged
+  bool converged = false;  ///< the `required` most wanted Ritz pairs all converged
   bool breakdown = false;  ///< no new direction found (space exhausted, or M not positive definite)
   int n_restarts = 0;
   long n_block_solves = 0;
@@ -134,22 +144,21 @@ class Run {
   /// ‖Kφ − ω²Mφ‖ although ‖Cφ − θφ‖_M is small (Ericsson & Ruhe 1980, §4: start in range(C)).
   template <typename Operator>
   bool start(const Operator& inverse, BlockKrylovSchurResult& result) {
-    Eigen::MatrixXd random(m_n, m_p);
-    fill_random(random, m_generator);
-    Eigen::MatrixXd MW(m_n, m_p);
-    symmetric_lower_product(m_M, random, MW);
+    auto W = m_V.leftCols(m_p);
+    fill_random(W, m_generator);
+    symmetric_lower_product(m_M, W, m_MU);
     auto clock = Clock::now();
-    Eigen::MatrixXd W = inverse.solve(MW);
+    W = inverse.solve(m_MU);
     result.solve_seconds += seconds_since(clock);
     ++result.n_block_solves;
     result.n_solved_vectors += static_cast<long>(m_p);
     clock = Clock::now();
     Eigen::VectorXd reference(m_p);
     m_project_twice = true;  // a random block has O(1) components along D
-    orthogonalise(W, MW, 0, nullptr, reference);
+    orthogonalise(W, m_MU, 0, nullptr, reference);
     m_project_twice = false;
     Eigen::MatrixXd R;
-    const bool ok = orthonormalise_block(inverse, W, MW, 0, reference, R);
+    const bool ok = orthonormalise_in_place(inverse, 0, reference, R);
     result.orthogonalise_seconds += seconds_since(clock);
     return ok;
   }
@@ -165,10 +174,14 @@ class Run {
   ///     (Daniel, Gragg, Kaufman & Stewart 1976, η = 1/√2);
   ///  4. W = Q R by CholQR2 (two Cholesky QR rounds, Yamamoto et al. 2015), or column-wise
   ///     modified Gram–Schmidt with random replacement when W is rank-deficient.
+  /// W is formed in its place in the basis (columns [m+p, m+2p)) and M W in the M U buffer that
+  /// the three-term step frees: no n × p matrix is allocated per step (at millions of DOF each
+  /// fresh one costs page faults on the whole block).
   template <typename Operator>
   bool expand(const Operator& inverse, Index& m, BlockKrylovSchurResult& result) {
     auto clock = Clock::now();
-    Eigen::MatrixXd W = inverse.solve(m_MU);  // C U = (K − σM)⁻¹ M U
+    auto W = m_V.middleCols(m + m_p, m_p);
+    W = inverse.solve(m_MU);  // C U = (K − σM)⁻¹ M U
     result.solve_seconds += seconds_since(clock);
     clock = Clock::now();
     ++result.n_block_solves;
@@ -185,7 +198,9 @@ class Run {
         coefficients.middleRows(m - m_p, m_p) += B;
       }
     }
-    Eigen::MatrixXd MW(m_n, m_p);
+    // M U becomes M U₋ for the next step; the other buffer receives M W, then M Q.
+    m_MU_previous.swap(m_MU);
+    Eigen::MatrixXd& MW = m_MU;
     constexpr double kReorthogonalise = 0.7071067811865476;  // η = 1/√2
     for (int pass = 0; pass < 3; ++pass) {
       const Eigen::VectorXd before = W.colwise().norm().transpose();
@@ -206,10 +221,8 @@ class Run {
     m_H.block(m, 0, m_p, m + m_p) = coefficients.transpose();
     const Eigen::MatrixXd diagonal = m_H.block(m, m, m_p, m_p);
     m_H.block(m, m, m_p, m_p) = 0.5 * (diagonal + diagonal.transpose());
-    m_MU_previous.swap(m_MU);  // M U becomes M U₋; m_MU receives M Q
     Eigen::MatrixXd R;
-    const bool ok = cholesky_qr(W, MW, m + m_p, reference, R) ||
-                    orthonormalise_block(inverse, W, MW, m + m_p, reference, R);
+    const bool ok = orthonormalise_new_block(inverse, m + m_p, reference, R);
     result.orthogonalise_seconds += seconds_since(clock);
     if (!ok) return false;
     m_H.block(m + m_p, m, m_p, m_p) = R;
@@ -294,7 +307,7 @@ class Run {
   /// twice (a third pass if a column lost > 99 % of its M-norm in the first); coefficients
   /// against V accumulate in `coefficients` (if given). `reference` receives the M-norms of the
   /// columns on entry; MW = M W on exit.
-  void orthogonalise(Eigen::MatrixXd& W, Eigen::MatrixXd& MW, Index basis,
+  void orthogonalise(Eigen::Ref<Eigen::MatrixXd> W, Eigen::MatrixXd& MW, Index basis,
                      Eigen::MatrixXd* coefficients, Eigen::VectorXd& reference) {
     reference = W.colwise().norm().transpose();
     symmetric_lower_product(m_M, W, MW);
@@ -320,18 +333,44 @@ class Run {
     }
   }
 
-  /// CholQR2: G = Wᵀ M W = Rₖᵀ Rₖ, W ← W Rₖ⁻¹, twice; Q into V[:, dest:dest+p], M Q into m_MU,
-  /// R = R₂ R₁. Declines (false, W and MW untouched) when a column has no new direction (norm
-  /// below kDependent of its `reference`) or G is too ill-conditioned for Cholesky QR to give an
-  /// M-orthonormal Q; the caller then uses modified Gram–Schmidt with random replacement.
-  bool cholesky_qr(const Eigen::MatrixXd& W_in, const Eigen::MatrixXd& MW_in, Index dest,
-                   const Eigen::VectorXd& reference, Eigen::MatrixXd& R) {
+  /// Q R = W for the block W = V[:, dest:dest+p] with M W in m_MU, in place (Q replaces W,
+  /// M Q replaces M W): CholQR2, and modified Gram–Schmidt when CholQR declines. `reference`:
+  /// the M-norms of the columns before their orthogonalisation. False on breakdown.
+  template <typename Operator>
+  bool orthonormalise_new_block(const Operator& inverse, Index dest,
+                                const Eigen::VectorXd& reference, Eigen::MatrixXd& R) {
+    bool scaled = false;
+    Eigen::MatrixXd R_cholesky;
+    if (cholesky_qr(dest, reference, R_cholesky, scaled)) {
+      R = R_cholesky;
+      return true;
+    }
+    // After a first Cholesky round the columns are W R₁⁻¹ (M-norms near 1): their own norms are
+    // the reference of the dependence test, and R = R_mgs R₁.
+    const Eigen::VectorXd current =
+        scaled ? Eigen::VectorXd(m_V.middleCols(dest, m_p).colwise().norm().transpose())
+               : reference;
+    Eigen::MatrixXd R_mgs;
+    if (!orthonormalise_in_place(inverse, dest, current, R_mgs)) return false;
+    R = scaled ? Eigen::MatrixXd(R_mgs * R_cholesky) : R_mgs;
+    return true;
+  }
+
+  /// CholQR2 in place on W = V[:, dest:dest+p], M W = m_MU: G = Wᵀ M W = Rₖᵀ Rₖ, W ← W Rₖ⁻¹,
+  /// M W ← M W Rₖ⁻¹, twice; R = R₂ R₁. Declines (false) when a column has no new direction
+  /// (norm below kDependent of its `reference`) or G is too ill-conditioned for Cholesky QR to
+  /// give an M-orthonormal Q: untouched (`scaled` false) when the first round declines, scaled by
+  /// the first round (`scaled` true, R = R₁) when only the second does.
+  bool cholesky_qr(Index dest, const Eigen::VectorXd& reference, Eigen::MatrixXd& R,
+                   bool& scaled) {
     constexpr double kDependent = 1e-8;
     constexpr double kPivotRatio = 1e-6;  // κ(W) ≲ 1e6: CholQR2 is M-orthonormal to roundoff
-    for (Index i = 0; i < m_p; ++i)
-      if (!(W_in.col(i).norm() > kDependent * reference[i])) return false;
-    Eigen::MatrixXd W = W_in, MW = MW_in;
+    auto W = m_V.middleCols(dest, m_p);
+    Eigen::MatrixXd& MW = m_MU;
+    scaled = false;
     R = Eigen::MatrixXd::Identity(m_p, m_p);
+    for (Index i = 0; i < m_p; ++i)
+      if (!(W.col(i).norm() > kDependent * reference[i])) return false;
     for (int round = 0; round < 2; ++round) {
       Eigen::MatrixXd G = gemm_tn(W, MW);
       G = 0.5 * (G + G.transpose()).eval();
@@ -341,39 +380,40 @@ class Run {
       const Eigen::VectorXd pivots = upper.diagonal();
       if (!pivots.allFinite() || !(pivots.minCoeff() > kPivotRatio * pivots.maxCoeff()))
         return false;
-      upper.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(W);
-      upper.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(MW);
+      solve_upper_right(W, upper);
+      solve_upper_right(MW, upper);
       R = (upper * R).eval();
+      scaled = true;
     }
-    m_V.middleCols(dest, m_p) = W;
-    m_MU = MW;
     return true;
   }
 
-  /// Q R = W in the M-inner product (MGS twice, MW updated linearly), Q written to V[:, dest:
-  /// dest+p] and M Q to m_MU. A column whose M-norm fell below kDependent of its `reference`
-  /// norm carries no new direction: it is replaced by a random vector orthogonal to D, V and the
-  /// previous columns, with a zero row in R. Returns false on breakdown.
+  /// Q R = W in the M-inner product for W = V[:, dest:dest+p], M W = m_MU, in place (MGS
+  /// twice, M W updated linearly). A column whose M-norm fell below kDependent of its
+  /// `reference` norm carries no new direction: it is replaced by a random vector orthogonal to
+  /// D, V and the previous columns, with a zero row in R. Returns false on breakdown.
   template <typename Operator>
-  bool orthonormalise_block(const Operator& inverse, Eigen::MatrixXd& W, Eigen::MatrixXd& MW, Index dest,
-                            const Eigen::VectorXd& reference, Eigen::MatrixXd& R) {
+  bool orthonormalise_in_place(const Operator& inverse, Index dest,
+                               const Eigen::VectorXd& reference, Eigen::MatrixXd& R) {
     constexpr double kDependent = 1e-8;
     R = Eigen::MatrixXd::Zero(m_p, m_p);
     for (Index i = 0; i < m_p; ++i) {
+      auto w = m_V.col(dest + i);
+      auto mw = m_MU.col(i);
       for (int pass = 0; pass < 2; ++pass) {
         for (Index j = 0; j < i; ++j) {
-          const double c = m_V.col(dest + j).dot(MW.col(i));
-          W.col(i) -= c * m_V.col(dest + j);
-          MW.col(i) -= c * m_MU.col(j);
+          const double c = m_V.col(dest + j).dot(mw);
+          w -= c * m_V.col(dest + j);
+          mw -= c * m_MU.col(j);
           R(j, i) += c;
         }
       }
-      const double norm2 = W.col(i).dot(MW.col(i));
+      const double norm2 = w.dot(mw);
       if (!std::isfinite(norm2)) return false;
       const double norm = std::sqrt(std::max(norm2, 0.0));
-      if (W.col(i).norm() > kDependent * reference[i] && norm2 > 0.0) {
-        m_V.col(dest + i) = W.col(i) / norm;
-        m_MU.col(i) = MW.col(i) / norm;
+      if (w.norm() > kDependent * reference[i] && norm2 > 0.0) {
+        w /= norm;
+        mw /= norm;
         R(i, i) = norm;
       } else if (!random_direction(inverse, dest, i)) {
         return false;
@@ -432,6 +472,7 @@ BlockKrylovSchurResult block_krylov_schur(const Operator& inverse, const SparseM
   const Index p = options.block_size;
   const Index nev = options.nev;
   const Index ncv = options.ncv;
+  const Index required = options.required > 0 ? std::min(options.required, nev) : nev;
   CARBODY_ASSERT(p >= 1 && nev >= 1 && ncv >= nev + p && deflated.rows() == M.rows());
   CARBODY_ASSERT(ncv + p + deflated.cols() <= M.rows());
   block_krylov_detail::Run run(M, deflated, options);
@@ -446,26 +487,44 @@ BlockKrylovSchurResult block_krylov_schur(const Operator& inverse, const SparseM
   const Index keep = std::min(ncv - p, nev + (ncv - p - nev) / 2);
   Eigen::VectorXd theta, residual;
   Eigen::MatrixXd Y;
+  std::vector<Index> converged;  // converged wanted pairs (indices into theta, wanted order)
+  Index n_required_converged = 0;
+  // Rayleigh–Ritz on V_m; true when the `required` most wanted pairs have converged.
+  auto assess = [&](Index m_now) {
+    const auto clock = block_krylov_detail::Clock::now();
+    run.rayleigh_ritz(m_now, theta, Y, residual);
+    converged.clear();
+    n_required_converged = 0;
+    for (Index j = 0; j < m_now; ++j) {
+      const bool ok = run.wanted_side(theta[j]) && std::isfinite(theta[j]) &&
+                      residual[j] <= options.tolerance * std::abs(theta[j]);
+      if (ok) converged.push_back(j);
+      if (ok && j < required) ++n_required_converged;
+    }
+    result.restart_seconds += block_krylov_detail::seconds_since(clock);
+    return n_required_converged == required;
+  };
   for (int cycle = 0;; ++cycle) {
+    // After the first cycle the Ritz pairs are also checked after every block: the last
+    // required pairs often converge a few blocks into a cycle (on the coach models the last one
+    // or two of 60–70), and a Rayleigh–Ritz of H (m ≤ ncv ≈ 200) costs milliseconds against a
+    // block solve. The first cycle always fills the basis (no early stop on a small space).
+    bool done = false;
     while (m + p <= ncv) {
       if (!run.expand(inverse, m, result)) {
         result.breakdown = true;
         break;
       }
+      if (cycle > 0 && m + p <= ncv && assess(m)) {
+        done = true;
+        break;
+      }
     }
     if (m == 0) return result;
+    if (!done) done = assess(m);
+    result.converged = done;
+    if (options.on_cycle) options.on_cycle(cycle, n_required_converged, required);
     const auto clock = block_krylov_detail::Clock::now();
-    run.rayleigh_ritz(m, theta, Y, residual);
-    std::vector<Index> converged;
-    Index n_wanted_converged = 0;
-    for (Index j = 0; j < m; ++j) {
-      const bool ok = run.wanted_side(theta[j]) && std::isfinite(theta[j]) &&
-                      residual[j] <= options.tolerance * std::abs(theta[j]);
-      if (ok) converged.push_back(j);
-      if (ok && j < nev) ++n_wanted_converged;
-    }
-    result.converged = n_wanted_converged == nev;
-    if (options.on_cycle) options.on_cycle(cycle, n_wanted_converged, nev);
     if (result.converged || result.breakdown || cycle >= options.max_restarts) {
       result.theta.resize(static_cast<Index>(converged.size()));
       Eigen::MatrixXd Y_selected(m, static_cast<Index>(converged.size()));
