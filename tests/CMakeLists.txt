@@ -24,6 +24,11 @@ carbody_add_gtest(test_core LABEL unit
     unit/core/test_products.cpp
   LIBS carbody::core)
 
+# Its own main(): the process re-executes itself with the huge-page malloc tunable first.
+carbody_add_gtest(test_huge_pages LABEL unit
+  SOURCES unit/core/test_huge_pages.cpp
+  LIBS carbody::core)
+
 carbody_add_gtest(test_quality LABEL unit
   SOURCES unit/quality/test_quality.cpp
   LIBS carbody::quality nlohmann_json::nlohmann_json)

@@ -4,7 +4,9 @@
 /// Memory-lean: the sparsity pattern is built at NODE level from the element connectivity
 /// (6×6 blocks of the equations a node owns, lower triangle only), then every local matrix is
 /// scattered once straight into the CSC arrays (binary search in the column). No global triplet
-/// list, no dense global matrix. Both matrices share the pattern.
+/// list, no dense global matrix. M is assembled on the pattern of K, then its entries that are zero
+/// up to roundoff are dropped (a shell node pair has 12 non-zero mass entries of 36): M's pattern
+/// is a subset of K's.
 ///
 /// Massless-DOF policy: shift-invert needs M̂ positive definite. An equation whose mass diagonal
 /// is zero (e.g. the rotation of a point mass without inertia held by a rotational spring) gets a

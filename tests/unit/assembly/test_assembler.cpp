@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 using namespace carbody;
 
 namespace {
@@ -142,4 +144,70 @@ TEST(Assembler, AveragedMassIsTheMeanOfConsistentAndLumped) {
   EXPECT_LT((Eigen::MatrixXd(averaged.K) - Eigen::MatrixXd(consistent.K)).norm(), 1e-12 * Eigen::MatrixXd(consistent.K).norm());
   EXPECT_NEAR(mass_properties(averaged.rigid_body_mass).mass, mass_properties(consistent.rigid_body_mass).mass, 1e-10);
   EXPECT_STREQ(mass_scheme_name(MassScheme::Averaged), "averaged");
+}
+
+TEST(Assembler, ShellMassKeepsOnlyItsNonZeroEntries) {
+  // A 3 × 2 quad plate tilted about a skew axis (the element axes are general, so R^T (mI) R is
+  // only diagonal up to roundoff). Its mass must equal the dense assembly and hold, per off-diagonal
+  // node pair, at most the 12 real entries of 36 (like translations, and the 3 × 3 rotations).
+  Model model;
+  model.source = "test";
+  const Eigen::Matrix3d tilt =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 0.5).normalized()).toRotationMatrix();
+  std::vector<int> nodes;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 3; ++i)
+      nodes.push_back(model.mesh.add_node(1 + 4 * j + i, tilt * Vec3(0.2 * i, 0.15 * j, 0.0)));
+  std::vector<int> cells;
+  for (int j = 0; j < 2; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      Cell quad;
+      quad.type = CellType::Quad4;
+      quad.id = 1 + 3 * j + i;
+      quad.nodes = {{4 * j + i, 4 * j + i + 1, 4 * (j + 1) + i + 1, 4 * (j + 1) + i}};
+      cells.push_back(model.mesh.add_cell(quad));
+    }
+  }
+  model.mesh.add_group({"plate", 2, 1, cells, nodes});
+  ShellProperty shell;
+  shell.group = 0;
+  shell.group_name = "plate";
+  shell.section.material = {2.1e11, 0.3, 7850.0};
+  shell.section.thickness = 0.004;
+  model.shells.push_back(shell);
+
+  const DofMap dofs(model, active_dofs(model));
+  const AssembledSystem system = assemble(model, dofs, MassScheme::Consistent);
+  const int n = 6 * model.mesh.n_nodes();
+  ASSERT_EQ(dofs.n_equations(), n);
+  Eigen::MatrixXd M_ref = Eigen::MatrixXd::Zero(n, n);
+  for_each_element(model, MassScheme::Consistent, [&](const auto& element_nodes, const auto& matrices) {
+    for (std::size_t i = 0; i < element_nodes.size(); ++i)
+      for (std::size_t j = 0; j < element_nodes.size(); ++j)
+        M_ref.block<6, 6>(6 * element_nodes[i], 6 * element_nodes[j]) +=
+            matrices.M.template block<6, 6>(6 * i, 6 * j);
+  });
+  // Equations follow the node DOFs here (no constraints): compare through the DofMap anyway.
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, n);
+  for (int node = 0; node < model.mesh.n_nodes(); ++node)
+    for (int d = 0; d < 6; ++d)
+      for (const DofTerm* t = dofs.terms(node, d).first; t != dofs.terms(node, d).second; ++t)
+        T(6 * node + d, t->equation) += t->coefficient;
+  const Eigen::MatrixXd reference = T.transpose() * M_ref * T;
+  const Eigen::MatrixXd M_sparse =
+      Eigen::MatrixXd(SparseMatrix(system.M.selfadjointView<Eigen::Lower>()));
+  EXPECT_LT((M_sparse - reference).cwiseAbs().maxCoeff(), 1e-12 * reference.cwiseAbs().maxCoeff());
+  // Entries per node pair (equation blocks of the two nodes' DOFs).
+  std::map<std::pair<int, int>, int> entries_per_pair;
+  for (int c = 0; c < system.M.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(system.M, c); it; ++it) {
+      const int node_row = dofs.owner(static_cast<int>(it.row())).first;
+      const int node_col = dofs.owner(static_cast<int>(it.col())).first;
+      if (node_row != node_col) ++entries_per_pair[{node_row, node_col}];
+    }
+  }
+  ASSERT_FALSE(entries_per_pair.empty());
+  for (const auto& [pair, count] : entries_per_pair)
+    EXPECT_LE(count, 12) << "nodes " << pair.first << ", " << pair.second;
+  EXPECT_LT(system.M.nonZeros(), system.K.nonZeros() / 2);
 }

@@ -95,3 +95,28 @@ TEST(DenseBlas, GemmMatchesEigenForEveryTransposeAndOnBlocks) {
 
 }  // namespace
 }  // namespace carbody
+
+namespace carbody {
+namespace {
+
+TEST(DenseBlas, SolveUpperRightInvertsTheTriangleOnABlock) {
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  Eigen::MatrixXd U(6, 6);
+  for (Eigen::Index j = 0; j < 6; ++j)
+    for (Eigen::Index i = 0; i < 6; ++i) U(i, j) = i <= j ? value(generator) : 99.0;  // below: ignored
+  U.diagonal().array() += 3.0;
+  Eigen::MatrixXd storage(500, 10);
+  for (Eigen::Index j = 0; j < 10; ++j)
+    for (Eigen::Index i = 0; i < 500; ++i) storage(i, j) = value(generator);
+  const Eigen::MatrixXd original = storage;
+  solve_upper_right(storage.middleCols(2, 6), U);  // a column block of a wider matrix
+  const Eigen::MatrixXd upper = U.triangularView<Eigen::Upper>();
+  EXPECT_LT((storage.middleCols(2, 6) * upper - original.middleCols(2, 6)).norm(),
+            1e-12 * original.norm());
+  EXPECT_EQ(storage.leftCols(2), original.leftCols(2));
+  EXPECT_EQ(storage.rightCols(2), original.rightCols(2));
+}
+
+}  // namespace
+}  // namespace carbody

@@ -159,3 +159,35 @@ TEST(BlockKrylovSchur, RestartLimitGivesAnUnconvergedResultNotAnError) {
 
 }  // namespace
 }  // namespace carbody
+
+namespace carbody {
+namespace {
+
+TEST(BlockKrylovSchur, StopsWhenTheRequiredPairsHaveConverged) {
+  // nev = 40 kept, only the lowest 30 required: those converge to the tolerance (dense
+  // reference) and the run stops earlier than one that waits for all 40. A tight basis forces
+  // restarts, so the per-block convergence check after a restart is exercised as well.
+  const RodPencil rod(600);
+  CholmodShiftInvert inverse(rod.K, rod.M);
+  const double sigma = -0.1 * rod.omega2[0];
+  inverse.set_shift(sigma);
+  const Eigen::MatrixXd none(rod.K.rows(), 0);
+  BlockKrylovSchurOptions options = krylov_options(40, 4, SpectrumSide::Above);
+  options.ncv = 60;
+  const BlockKrylovSchurResult all = block_krylov_schur(inverse, rod.M, none, options);
+  options.required = 30;
+  const BlockKrylovSchurResult some = block_krylov_schur(inverse, rod.M, none, options);
+  ASSERT_TRUE(all.converged);
+  ASSERT_TRUE(some.converged);
+  EXPECT_GT(all.n_restarts, 0);
+  ASSERT_GE(all.theta.size(), 40);
+  ASSERT_GE(some.theta.size(), 30);
+  EXPECT_LT(some.n_block_solves, all.n_block_solves);
+  for (Eigen::Index j = 0; j < 30; ++j) {
+    const double omega2 = sigma + 1.0 / some.theta[j];
+    EXPECT_NEAR(omega2, rod.omega2[j], 1e-10 * rod.omega2[j]) << "mode " << j;
+  }
+}
+
+}  // namespace
+}  // namespace carbody

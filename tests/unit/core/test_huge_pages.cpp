@@ -1,0 +1,67 @@
+/// core/huge_pages: the process re-executes itself with glibc.malloc.hugetlb=1, and its large
+/// allocations are then backed by transparent huge pages (where the kernel offers them).
+/// Its own main(): restart_with_huge_pages() must run before anything else, as in the CLI.
+#include <carbody/core/huge_pages.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace carbody {
+namespace {
+
+/// AnonHugePages of this process in kB (/proc/self/smaps_rollup), −1 if unreadable.
+long anon_huge_pages_kb() {
+  std::ifstream rollup("/proc/self/smaps_rollup");  // a header line, then "Key: value kB"
+  std::string line;
+  while (std::getline(rollup, line)) {
+    std::istringstream fields(line);
+    std::string key;
+    long value = 0;
+    if (fields >> key >> value && key == "AnonHugePages:") return value;
+  }
+  return -1;
+}
+
+std::string transparent_hugepage_mode() {
+  std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+TEST(HugePages, TheProcessRunsWithTheMallocTunable) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  ASSERT_NE(tunables, nullptr);
+  EXPECT_NE(std::string(tunables).find("glibc.malloc.hugetlb=1"), std::string::npos) << tunables;
+}
+
+TEST(HugePages, ALargeAllocationIsBackedByHugePages) {
+  const std::string mode = transparent_hugepage_mode();
+  if (mode.empty() || mode.find("[never]") != std::string::npos)
+    GTEST_SKIP() << "transparent huge pages are off on this kernel: " << mode;
+  const long before = anon_huge_pages_kb();
+  if (before < 0) GTEST_SKIP() << "no /proc/self/smaps_rollup";
+  constexpr std::size_t kBytes = std::size_t{64} << 20;  // above glibc's 32 MB mmap threshold
+  // volatile: the allocation and the writes must happen (a compiler may elide malloc + free).
+  auto* volatile block = static_cast<char*>(std::malloc(kBytes));
+  ASSERT_NE(block, nullptr);
+  for (std::size_t i = 0; i < kBytes; i += 4096) block[i] = 1;  // fault every page in
+  const long after = anon_huge_pages_kb();
+  std::free(block);
+  // At least half of the block on 2 MiB pages (its ends need not be aligned to 2 MiB).
+  EXPECT_GE(after - before, static_cast<long>(kBytes / 1024 / 2)) << "AnonHugePages " << before
+                                                                  << " -> " << after << " kB";
+}
+
+}  // namespace
+}  // namespace carbody
+
+int main(int argc, char** argv) {
+  carbody::restart_with_huge_pages(argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
