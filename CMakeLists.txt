@@ -32,6 +32,7 @@ add_library(carbody_core
   src/core/dense_blas.cpp
   src/core/sparse_product.cpp
   src/core/huge_pages.cpp
+  src/core/process_memory.cpp
   src/mesh/mesh.cpp
   src/model/model.cpp
   src/model/point_reference.cpp

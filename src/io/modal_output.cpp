@@ -2,7 +2,7 @@
 #include <carbody/io/modal_output.hpp>
 
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
+#include <carbody/core/process_memory.hpp>
 
 #include <cmath>
 #include <iomanip>
@@ -48,15 +48,6 @@ void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
     }
   });
 }
-
-namespace {
-/// Peak resident set size of this process so far [GB] (getrusage: ru_maxrss in KiB on Linux).
-double peak_rss_gb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) * 1024.0 / 1e9;
-}
-}  // namespace
 
 void write_summary_json(const std::string& path, const SolveOutcome& o) {
   using nlohmann::json;

@@ -1,5 +1,6 @@
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/process_memory.hpp>
 #include <carbody/io/bdf_reader.hpp>
 #include <carbody/io/gmsh_reader.hpp>
 #include <carbody/io/inp_reader.hpp>
@@ -9,7 +10,6 @@
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/quality/quality_output.hpp>
 
-#include <malloc.h>
 
 #include <cctype>
 #include <chrono>
@@ -33,12 +33,6 @@ private:
   std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
 };
 
-/// Returns the heap memory freed so far to the operating system (glibc malloc_trim). Reading a
-/// large mesh (Gmsh's own model, then ours), the quality report and the assembly's element
-/// workspaces leave many small freed blocks in the heap; the large matrices that follow (K, M,
-/// the factor, the Krylov basis) are mmap'ed and cannot reuse them, so without the trim they stay
-/// in the resident set for the whole run.
-void release_free_heap() { malloc_trim(0); }
 
 }  // namespace
 
@@ -109,6 +103,7 @@ SolveOutcome solve_model(const Model& model, bool verbose) {
   outcome.timings.emplace_back("factorize", outcome.modal.timings.factorize);
   outcome.timings.emplace_back("lanczos", outcome.modal.timings.lanczos);
   outcome.timings.emplace_back("sturm", outcome.modal.timings.sturm);
+  outcome.timings.emplace_back("verification", outcome.modal.timings.verification);
   clock.lap();
 
   // Rigid modes: below 1e-3·fmax, well under any flexible car-body mode and above the roundoff

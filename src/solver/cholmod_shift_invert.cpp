@@ -51,6 +51,14 @@ double CholmodShiftInvert::factor_entries() const {
   return factorized() ? m_factor->cholmod().lnz : 0.0;
 }
 
+double CholmodShiftInvert::factor_gb() const {
+  if (!factorized() || m_factor->factor() == nullptr) return 0.0;
+  const cholmod_factor& L = *m_factor->factor();
+  const double integers = static_cast<double>(L.ssize) + 2.0 * static_cast<double>(L.nsuper) +
+                          static_cast<double>(L.n);  // s, pi/px, Perm
+  return (8.0 * static_cast<double>(L.xsize) + 4.0 * integers) / 1e9;
+}
+
 void CholmodShiftInvert::set_shift(double sigma) {
   m_factorized = false;
   // A(σ) = K − σM on the union pattern. Eigen's sparse difference keeps every structural entry of
@@ -60,7 +68,7 @@ void CholmodShiftInvert::set_shift(double sigma) {
   m_shifted.makeCompressed();
 
   if (!m_analysed) {
-    m_factor = std::make_unique<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>();
+    m_factor = std::make_unique<Factor>();
     cholmod_common& common = m_factor->cholmod();
     // Errors are reported through NumericalError below; CHOLMOD's own printing (default level 3
     // prints "not positive definite" warnings on stdout) would only duplicate them.

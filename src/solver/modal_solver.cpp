@@ -60,6 +60,7 @@
 /// result.
 #include <carbody/core/dense_blas.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/process_memory.hpp>
 #include <carbody/core/sparse_product.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
@@ -298,7 +299,7 @@ LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M,
   const auto start_clock = Clock::now();
   block.on_cycle = [&](int cycle, Index converged, Index wanted) {
     log("  cycle ", cycle + 1, ": ", converged, " of ", wanted, " required Ritz pairs converged, ",
-        seconds_since(start_clock), " s");
+        seconds_since(start_clock), " s, RSS ", current_rss_gb(), " GB");
   };
   if (block.ncv + block.block_size + deflated.cols() > n) {
     run.no_room = true;
@@ -533,7 +534,9 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
 /// consumed, the accepted ones are returned in its storage with their ρ.
 template <typename Inverse>
 EigenPairs verified_pairs(const Inverse& inverse, double sigma, const SparseMatrix& M,
-                          const EigenPairs& locked, EigenPairs pairs, Index& n_rejected) {
+                          const EigenPairs& locked, EigenPairs pairs, Index& n_rejected,
+                          double& seconds) {
+  const auto start = Clock::now();
   const Index count = pairs.size();
   std::vector<Index> keep;
   Eigen::MatrixXd mass_block;
@@ -562,6 +565,7 @@ EigenPairs verified_pairs(const Inverse& inverse, double sigma, const SparseMatr
     if (pairs.residual[j] <= kShiftInvertResidualLimit) good.push_back(j);
   keep_columns(pairs, good);
   n_rejected = count - pairs.size();
+  seconds += seconds_since(start);
   return pairs;
 }
 
@@ -750,8 +754,10 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     saw_non_finite = saw_non_finite || run.non_finite;
     Index n_rejected = 0;
     const EigenPairs verified =
-        first ? verified_pairs(cholmod, shift, M, deflation, std::move(run.pairs), n_rejected)
-              : verified_pairs(mumps, shift, M, deflation, std::move(run.pairs), n_rejected);
+        first ? verified_pairs(cholmod, shift, M, deflation, std::move(run.pairs), n_rejected,
+                               result.timings.verification)
+              : verified_pairs(mumps, shift, M, deflation, std::move(run.pairs), n_rejected,
+                               result.timings.verification);
     if (n_rejected > 0) last_run_converged = false;
     EigenPairs fresh = pairs_above(verified, keep_above);
     log("  ", run.pairs.size(), " of ", nev, " converged in ", run.lanczos_seconds, " s, ",
@@ -1068,7 +1074,9 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   }
 
   // --- 1. Sturm count at fmax -------------------------------------------------------------------
-  auto counted_sturm = [&](double shift, SturmCountResult& count) {
+  log("band solve: n=", n, ", nnz(K)=", K.nonZeros(), ", nnz(M)=", M.nonZeros(),
+      " (lower), RSS ", current_rss_gb(), " GB");
+    auto counted_sturm = [&](double shift, SturmCountResult& count) {
     const auto start = Clock::now();
     count = sturm_count(K, M, shift);
     result.timings.sturm += seconds_since(start);
@@ -1082,7 +1090,8 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   const int n_band = band_count.negative_pivots;
   result.sturm_count = n_band;
   log("Sturm count at ", options.fmax_hz, " Hz: ", n_band,
-      band_count.null_pivots > 0 ? " (fmax is numerically an eigenvalue: null pivots)" : "");
+      band_count.null_pivots > 0 ? " (fmax is numerically an eigenvalue: null pivots)" : "",
+      " (", result.timings.sturm, " s, RSS ", current_rss_gb(), " GB, peak ", peak_rss_gb(), " GB)");
   std::string notes;
   if (band_count.null_pivots > 0) {
     notes += " fmax coincides with an eigenvalue to roundoff (" +
@@ -1258,8 +1267,10 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
         return finish_empty(ModalStatus::FactorizationFailed, error.what());
       }
       result.timings.factorize += seconds_since(factor_start);
+      release_free_heap();  // the analysis' freed workspaces (METIS), see process_memory.hpp
       log("factorised in ", result.timings.factorize, " s (", inverse.factor_entries(),
-          " entries in L)");
+          " entries in L, factor ", inverse.factor_gb(), " GB), RSS ", current_rss_gb(),
+          " GB, peak ", peak_rss_gb(), " GB");
     }
     log("attempt ", attempt, " of ", options.max_attempts, ", ", n_locked, " locked mode(s)");
     const unsigned seed = 20240u + static_cast<unsigned>(attempt);
@@ -1301,7 +1312,8 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
       run.pairs.omega2.conservativeResize(keep);
       run.pairs.modes.conservativeResize(n, keep);
     }
-    EigenPairs fresh = verified_pairs(inverse, sigma, M, locked, std::move(run.pairs), n_rejected);
+    EigenPairs fresh = verified_pairs(inverse, sigma, M, locked, std::move(run.pairs), n_rejected,
+                                      result.timings.verification);
     // A block run that did not converge or returned pairs failing the check: the retries use
     // Spectra's single-vector Lanczos instead (seen with a nearly massless structure, M almost
     // singular, where the block basis loses M-orthogonality).
@@ -1381,11 +1393,13 @@ void compute_modal_residuals(const SparseMatrix& K, const SparseMatrix& M, Modal
                                   << " modes for " << n_modes << " eigenvalues and " << K.rows()
                                   << " equations");
   // Denominator max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖) with σ = result.shift_omega2: see relative_residuals.
+  const auto start = Clock::now();
   double gram_error = 0.0;
   result.relative_residual = relative_residuals(K, M, result.omega2, result.modes,
                                                 std::abs(result.shift_omega2), &gram_error);
   result.max_residual = n_modes > 0 ? result.relative_residual.maxCoeff() : 0.0;
   result.max_orthogonality_error = gram_error;
+  result.timings.verification += seconds_since(start);
 }
 
 Eigen::VectorXd shift_invert_residuals(const SparseMatrix& K, const SparseMatrix& M, double sigma,

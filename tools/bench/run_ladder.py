@@ -86,7 +86,7 @@ def run_bench(model, variant, out, fmax, own_ref):
     match = re.search(r"Maximum resident set size \(kbytes\): (\d+)", run.stderr)
     record = json.loads(run.stdout.strip().splitlines()[-1])
     record["process_wall_s"] = wall
-    record["time_v_peak_rss_gb"] = int(match.group(1)) / 2**20 if match else float("nan")
+    record["time_v_peak_rss_gb"] = int(match.group(1)) * 1024 / 1e9 if match else float("nan")  # KiB -> GB
     record["load_before"] = os.getloadavg()[0]
     return record
 
@@ -143,7 +143,8 @@ def main():
                       f"{r['solve_s']:.1f} s, ref factorisation {r['ref_factorize_s']:.2f} s, "
                       f"{len(r['slices'])} slice(s), peak {r['time_v_peak_rss_gb']:.2f} GB", flush=True)
 
-    phases = ["read_s", "dofs_s", "assemble_s", "factorize_s", "lanczos_s", "sturm_s", "post_s", "output_s"]
+    phases = ["read_s", "dofs_s", "assemble_s", "factorize_s", "lanczos_s", "sturm_s", "verification_s", "post_s",
+              "output_s"]
     command = (f"`tools/bench/run_ladder.py --model {args.model} --sizes {args.sizes}"
                + (f" --fmax {args.fmax:g}" if args.fmax else "") + (f" --extra {args.extra}" if args.extra else "")
                + (" --own-ref" if args.own_ref else "") + "`")
@@ -164,7 +165,8 @@ def main():
         "Timings are wall-clock seconds; the 1-minute load average before each run is given.", "",
         model_text + " Phases as in `carbody solve` (solver_bench.cpp): factorize = every factorisation used as "
         "an operator (CHOLMOD at sigma0 < 0, MUMPS LDL^T at each slice boundary, whose inertia is that "
-        "boundary's count), sturm = count-only factorisations (MUMPS at fmax, factors discarded). "
+        "boundary's count), sturm = count-only factorisations (MUMPS at fmax, factors discarded), verification = "
+        "the acceptance checks of the computed pairs (shift-invert residuals by block solves, K residuals). "
         + reference_text + "; solve = wall time of the whole band solve (solve_modal_band: all "
         "factorisations, Lanczos runs, counts, residual checks); solve/ref = solve / ref; peak RSS from "
         "/usr/bin/time -v (whole process).", "",

@@ -22,6 +22,7 @@
 /// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]).
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/core/huge_pages.hpp>
+#include <carbody/core/process_memory.hpp>
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/io/modal_output.hpp>
 #include <carbody/io/vtk_writer.hpp>
@@ -32,8 +33,6 @@
 #include <carbody/solver/modal_solver.hpp>
 #include <carbody/solver/sturm_count.hpp>
 
-#include <malloc.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -53,11 +52,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double peak_rss_gb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss in KiB
-}
 
 int usage() {
   std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--out DIR] [--prims] [--no-ref]\n";
@@ -109,9 +103,9 @@ int main(int argc, char** argv) {
     const double dofs_s = seconds_since(clock);
 
     clock = Clock::now();
-    malloc_trim(0);  // as solve_model: the freed heap of reading goes back to the system
+    release_free_heap();  // as solve_model: the freed heap of reading goes back to the system
     AssembledSystem system = assemble(model, dofs, model.analysis.mass);
-    malloc_trim(0);
+    release_free_heap();
     outcome.mass = mass_properties(system.rigid_body_mass);
     const double assemble_s = seconds_since(clock);
 
@@ -221,13 +215,13 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"model\":\"%s\",\"single\":%s,\"nodes\":%d,\"dofs\":%d,\"nnz_K\":%ld,\"modes\":%d,"
         "\"sturm\":%d,\"status\":\"%s\",\"max_residual\":%.3g,\"read_s\":%.3f,\"dofs_s\":%.3f,"
-        "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,"
+        "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,\"verification_s\":%.3f,"
         "\"block\":%d,\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
         "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,\"ref_measured\":%s,"
         "\"slices\":[%s],\"message\":\"%s\"}\n",
         path.c_str(), single ? "true" : "false", model.mesh.n_nodes(),
         static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
-        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, options.block_size, solve_s,
+        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, timings.verification, options.block_size, solve_s,
         post_s, output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, reference_run ? "true" : "false",
         slices.str().c_str(),
         message.c_str());

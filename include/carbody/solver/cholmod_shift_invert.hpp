@@ -29,6 +29,10 @@ public:
   bool factorized() const { return m_factor != nullptr && m_factorized; }
   /// Entries of L (CHOLMOD's lnz) of the current factor; 0 when not factorised.
   double factor_entries() const;
+  /// Memory held by the current factor [GB]: the supernodes' dense blocks (xsize doubles: each
+  /// supernode's diagonal block is stored as a full square, and the relaxed amalgamation adds
+  /// explicit zeros, so this exceeds 8·lnz) and their integer parts; 0 when not factorised.
+  double factor_gb() const;
   /// y = (K − σM)⁻¹ x (x_in, y_out: arrays of rows() entries).
   void perform_op(const double* x_in, double* y_out) const;
   /// Block solve Y = (K − σM)⁻¹ X.
@@ -39,7 +43,12 @@ private:
   const SparseMatrix& m_K;
   const SparseMatrix& m_M;
   SparseMatrix m_shifted;
-  std::unique_ptr<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>> m_factor;
+  /// Eigen's wrapper with its cholmod_factor exposed (for the memory figure).
+  class Factor : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+   public:
+    const cholmod_factor* factor() const { return m_cholmodFactor; }
+  };
+  std::unique_ptr<Factor> m_factor;
   bool m_analysed = false;
   bool m_factorized = false;
   mutable long m_n_solves = 0;

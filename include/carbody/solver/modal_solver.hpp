@@ -76,6 +76,8 @@ struct ModalTimings {
   double lanczos = 0.0;    ///< Lanczos (block Krylov–Schur or Spectra) iterations [s]
   double sturm = 0.0;      ///< MUMPS inertia counts [s] (count-only; a slice boundary's
                            ///< MUMPS factorisation is also its operator and goes to factorize)
+  double verification = 0.0;  ///< acceptance checks of the computed pairs [s]: shift-invert
+                              ///< residuals (block solves with the factor), ‖Kφ − ω²Mφ‖, M-orthogonality
 };
 
 /// One spectrum slice (lower, upper) and the Lanczos runs made for it.

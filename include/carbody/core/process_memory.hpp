@@ -1,0 +1,19 @@
+#pragma once
+/// Resident memory of this process, in decimal gigabytes (1 GB = 1e9 bytes; 20 GB = 18.6 GiB).
+/// Linux: the peak from getrusage (ru_maxrss, KiB), the current value from /proc/self/statm.
+namespace carbody {
+
+/// Peak resident set size so far [GB].
+double peak_rss_gb();
+
+/// Current resident set size [GB]; 0 where /proc/self/statm cannot be read.
+double current_rss_gb();
+
+/// Returns the heap memory freed so far to the operating system (glibc malloc_trim: also the free
+/// pages inside the heap, not only its top). Reading a large mesh, the quality report, the
+/// assembly's element workspaces and the factorisation's analysis (METIS graphs) leave many small
+/// freed blocks in the heap; the large matrices that follow (the factor, the Krylov basis) are
+/// mmap'ed and cannot reuse them, so without the trim they stay resident for the whole run.
+void release_free_heap();
+
+}  // namespace carbody

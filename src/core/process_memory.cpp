@@ -1,0 +1,26 @@
+/// Resident memory of this process (see core/process_memory.hpp).
+#include <carbody/core/process_memory.hpp>
+
+#include <fstream>
+#include <malloc.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+namespace carbody {
+
+double peak_rss_gb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) * 1024.0 / 1e9;  // ru_maxrss in KiB
+}
+
+double current_rss_gb() {
+  std::ifstream statm("/proc/self/statm");  // sizes in pages: total, resident, ...
+  long total = 0, resident = 0;
+  if (!(statm >> total >> resident)) return 0.0;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e9;
+}
+
+void release_free_heap() { malloc_trim(0); }
+
+}  // namespace carbody
