@@ -148,7 +148,7 @@ void drop_roundoff_entries(SparseMatrix& M) {
     if (row == col) return true;
     return std::abs(value) > kRoundoff * std::sqrt(std::abs(diagonal[row] * diagonal[col]));
   });
-  M = SparseMatrix(M);  // exact-size storage: prune() keeps the old capacity
+  shrink_to_fit(M);  // prune() keeps the old capacity
 }
 
 }  // namespace

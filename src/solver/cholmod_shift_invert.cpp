@@ -42,7 +42,7 @@ CholmodShiftInvert::~CholmodShiftInvert() = default;
 
 void CholmodShiftInvert::release() {
   m_factor.reset();
-  m_shifted = SparseMatrix();
+  free_storage(m_shifted);
   m_analysed = false;
   m_factorized = false;
 }
@@ -108,7 +108,7 @@ void CholmodShiftInvert::set_shift(double sigma) {
   }
   m_factorized = true;
   // The factor does not refer to A(σ) after factorize(): free the copy (nnz(K ∪ M) entries).
-  m_shifted = SparseMatrix();
+  free_storage(m_shifted);
 }
 
 void CholmodShiftInvert::perform_op(const double* x_in, double* y_out) const {

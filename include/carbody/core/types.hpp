@@ -17,6 +17,18 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 /// (use `selfadjointView<Eigen::Lower>()` for products).
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+/// Frees the storage of A (A becomes 0 × 0). Why not `A = SparseMatrix()`: Eigen 3.4's
+/// SparseMatrix has no move assignment, and its copy assignment keeps the old capacity of the
+/// value and index arrays (CompressedStorage::resize only grows), so the memory would stay
+/// allocated: at 3.7M DOF that kept a 1.5 GB copy of K − σM alive through the whole eigensolve.
+inline void free_storage(SparseMatrix& A) { SparseMatrix().swap(A); }
+
+/// Shrinks A's value and index arrays to its non-zeros (after prune(), which keeps the capacity).
+inline void shrink_to_fit(SparseMatrix& A) {
+  SparseMatrix exact(A);  // the copy constructor allocates exactly nonZeros() entries
+  A.swap(exact);
+}
+
 /// The six nodal degrees of freedom, in the order every element kernel uses per node:
 /// UX UY UZ [m] RX RY RZ [rad], global axes.
 inline constexpr int kDofsPerNode = 6;

@@ -210,4 +210,29 @@ TEST(Assembler, ShellMassKeepsOnlyItsNonZeroEntries) {
   for (const auto& [pair, count] : entries_per_pair)
     EXPECT_LE(count, 12) << "nodes " << pair.first << ", " << pair.second;
   EXPECT_LT(system.M.nonZeros(), system.K.nonZeros() / 2);
+  // The dropped entries' storage is released, not only unused.
+  EXPECT_EQ(system.M.data().allocatedSize(), system.M.nonZeros());
+}
+
+TEST(SparseStorage, FreeAndShrinkReleaseTheArrays) {
+  // Eigen's copy assignment keeps the capacity: `A = SparseMatrix()` would free nothing.
+  SparseMatrix A(100, 100);
+  for (int i = 0; i < 100; ++i) A.insert(i, i) = 1.0 + i;
+  A.makeCompressed();
+  SparseMatrix kept = A;
+  kept = SparseMatrix();
+  EXPECT_EQ(kept.data().allocatedSize(), 100);  // what the helpers are for
+  free_storage(A);
+  EXPECT_EQ(A.rows(), 0);
+  EXPECT_EQ(A.data().allocatedSize(), 0);
+  SparseMatrix B(100, 100);
+  for (int i = 0; i < 100; ++i) B.insert(i, i) = i % 2 == 0 ? 1.0 : 1e-20;
+  B.makeCompressed();
+  B.prune([](const Eigen::Index&, const Eigen::Index&, const double& value) { return value > 1e-10; });
+  EXPECT_EQ(B.nonZeros(), 50);
+  EXPECT_EQ(B.data().allocatedSize(), 100);
+  shrink_to_fit(B);
+  EXPECT_EQ(B.nonZeros(), 50);
+  EXPECT_EQ(B.data().allocatedSize(), 50);
+  EXPECT_EQ(B.coeff(2, 2), 1.0);
 }
