@@ -95,7 +95,7 @@ add_library(carbody_io
 add_library(carbody::io ALIAS carbody_io)
 target_link_libraries(carbody_io PUBLIC carbody_core carbody_solver carbody_quality
                       PRIVATE Gmsh::Gmsh yaml-cpp nlohmann_json::nlohmann_json VTK::IOXML VTK::CommonCore
-                              VTK::CommonDataModel carbody_warnings)
+                              VTK::CommonDataModel Threads::Threads carbody_warnings)
 
 # --- reduction: reduced modal bases and multibody exports (MBDyn .fem, SID_FEM, JSON) ------------
 add_library(carbody_reduction

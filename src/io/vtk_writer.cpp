@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <carbody/core/error.hpp>
 #include <carbody/io/atomic_file.hpp>
 #include <carbody/io/vtk_writer.hpp>
@@ -27,6 +28,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 namespace carbody {
@@ -533,32 +535,56 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
     }
   }
 
+  // Step files: one job per (mode, distinct phase), spread over the hardware threads. Each
+  // thread writes from its own shallow copy of the step grid (shared points and cells, its own
+  // point and field data), with its own writer: the files are independent, and zlib compression
+  // of 9 files per mode is most of the output time of a large model.
+  std::vector<std::pair<int, int>> jobs;  // (mode index, phase step)
+  for (int i = 0; i < n_animated; ++i)
+    for (int k = 0; k < steps; ++k)
+      if (canonical[k] == k) jobs.emplace_back(i, k);
   std::set<std::string> written;
-  if (n_animated > 0) {
+  for (const auto& [i, k] : jobs) written.insert(step_file_name(i, k, n_modes, steps));
+  if (!jobs.empty()) {
     vtkSmartPointer<vtkUnstructuredGrid> step_grid = build_grid(mesh, cells, false);
     step_grid->GetCellData()->AddArray(int_array("element_kind", cells.kind));
     step_grid->GetCellData()->AddArray(int_array("group_id", cells.group));
-    for (int i = 0; i < n_animated; ++i) {
-      for (int k = 0; k < steps; ++k) {
-        if (canonical[k] != k) continue;
-        const double factor = options.animation_amplitude * phase[k];
-        vtkSmartPointer<vtkDataArray> displacement =
-            vector_array("displacement", n_nodes, options.double_precision);
-        for (int n = 0; n < n_nodes; ++n) {
-          for (int c = 0; c < 3; ++c)
-            displacement->SetComponent(n, c, factor * animated(3 * n + c, i));
+    const int n_threads = static_cast<int>(std::clamp<std::size_t>(
+        std::thread::hardware_concurrency(), 1, jobs.size()));
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(n_threads));
+    auto worker = [&](int thread) {
+      try {
+        auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+        grid->ShallowCopy(step_grid);
+        for (std::size_t job = next++; job < jobs.size(); job = next++) {
+          const auto [i, k] = jobs[job];
+          const double factor = options.animation_amplitude * phase[k];
+          vtkSmartPointer<vtkDataArray> displacement =
+              vector_array("displacement", n_nodes, options.double_precision);
+          for (int n = 0; n < n_nodes; ++n) {
+            for (int c = 0; c < 3; ++c)
+              displacement->SetComponent(n, c, factor * animated(3 * n + c, i));
+          }
+          grid->GetPointData()->AddArray(displacement);  // replaces the previous step's array
+          grid->GetPointData()->SetActiveVectors("displacement");
+          vtkFieldData* step_field = grid->GetFieldData();
+          step_field->AddArray(int_array("mode_number", {i + 1}));
+          step_field->AddArray(double_array("frequency_hz", {frequencies[i]}));
+          step_field->AddArray(double_array("phase_factor", {phase[k]}));
+          write_grid_atomically(grid, (anim_directory / step_file_name(i, k, n_modes, steps)).string());
         }
-        step_grid->GetPointData()->AddArray(displacement);  // replaces the previous step's array
-        step_grid->GetPointData()->SetActiveVectors("displacement");
-        vtkFieldData* step_field = step_grid->GetFieldData();
-        step_field->AddArray(int_array("mode_number", {i + 1}));
-        step_field->AddArray(double_array("frequency_hz", {frequencies[i]}));
-        step_field->AddArray(double_array("phase_factor", {phase[k]}));
-        const std::string name = step_file_name(i, k, n_modes, steps);
-        write_grid_atomically(step_grid, (anim_directory / name).string());
-        written.insert(name);
+      } catch (...) {
+        failures[static_cast<std::size_t>(thread)] = std::current_exception();
+        next = jobs.size();  // the other threads stop after their current file
       }
-    }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < n_threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
+    for (auto& thread : pool) thread.join();
+    for (const std::exception_ptr& failure : failures)
+      if (failure) std::rethrow_exception(failure);
   }
 
   // Stale step files of an earlier run (more modes or other phase steps).
