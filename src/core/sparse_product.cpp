@@ -3,7 +3,6 @@
 #include <carbody/core/sparse_product.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -18,8 +17,8 @@ constexpr Index kMaxChunk = 16;      ///< columns per pass over A
 constexpr Index kQuadraticBlock = 32;  ///< columns per block in symmetric_quadratic_forms
 
 /// y += A x over the stored columns [first_col, end_col) of the lower triangle of A, for
-/// row-major x, y (n × W; y only touched in rows ≥ first_col, so `y` may point W·first_col
-/// doubles before a buffer of the rows [first_col, n)): each stored entry a_ij (i > j) updates
+/// row-major x (n × W) and y holding the rows [first_col, n) only ((n − first_col) × W: the
+/// entries of column j update rows ≥ j): each stored entry a_ij (i > j) updates
 /// y_i += a_ij x_j and y_j += a_ij x_i, the diagonal once; entries above the diagonal are
 /// skipped. W is a compile-time width so that the row updates are vectorised.
 template <int W>
@@ -38,7 +37,7 @@ void lower_product_rows(const SparseMatrix& lower, Index first_col, Index end_co
       const Index row = inner[k];
       const double a = values[k];
       if (row > col) {
-        double* y_row = y + row * W;
+        double* y_row = y + (row - first_col) * W;
         const double* x_row = x + row * W;
         for (int j = 0; j < W; ++j) {
           y_row[j] += a * x_col[j];
@@ -48,7 +47,7 @@ void lower_product_rows(const SparseMatrix& lower, Index first_col, Index end_co
         for (int j = 0; j < W; ++j) own[j] += a * x_col[j];
       }
     }
-    double* y_col = y + col * W;
+    double* y_col = y + (col - first_col) * W;
     for (int j = 0; j < W; ++j) y_col[j] += own[j];
   }
 }
@@ -142,7 +141,7 @@ void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const E
       RowMajorMatrix& y = partial[static_cast<std::size_t>(t)];
       y.setZero(n - c0, width);
       lower_product_range(lower, width, c0, bounds[static_cast<std::size_t>(t) + 1],
-                          x_rows.data(), y.data() - c0 * width);
+                          x_rows.data(), y.data());
     });
     run_parallel(T, [&](int t) {
       // Rows [begin, begin + rows) of the sum: buffer s holds rows ≥ c_s.

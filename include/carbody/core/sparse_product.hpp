@@ -5,12 +5,15 @@
 /// `A.selfadjointView<Lower>() * X`: for a dense X of several columns Eigen streams A once per
 /// column, and at millions of DOF A (1.5 GB for K of the paper-size coach) is far larger than the
 /// caches, so the product is memory-bound and costs ~0.3 s per column there. Here the columns of X
-/// are taken in chunks through row-major copies: A is streamed once per chunk, each entry updates
-/// a contiguous row of the chunk (measured on a 40k-DOF shell box: 1.5 ms per column against
-/// 2.1 ms for Eigen with 8 columns). The chunks are spread over the hardware threads
-/// (std::thread::hardware_concurrency, at most `max_threads` when > 0): each chunk has its own
-/// output rows, so no synchronisation is needed. A single column goes to Eigen's product.
-/// Memory: two n × w row-major buffers per thread, w = chunk width (≤ 16).
+/// are taken in passes of up to 16 through a row-major copy: A is streamed once per pass, each
+/// entry updates a contiguous row of the pass, with a compile-time width (2, 4, 8 or 16, zero
+/// padded) so that the row updates are vectorised. The stored columns of A are split into
+/// entry-balanced ranges, one per hardware thread (std::thread::hardware_concurrency, at most
+/// `max_threads` when > 0); thread t accumulates into its own buffer of the rows ≥ its first
+/// column, and the buffers are summed by row ranges. Measured at 204k DOF (the coach, 8 columns,
+/// 2 threads, 98 products in one eigensolve): 5.0 s with one chunk of columns per thread and a
+/// runtime width, 2.0 s with this scheme. A single column goes to Eigen's product.
+/// Memory: the row-major copy of the pass and one n × w buffer per thread (w ≤ 16).
 #include <carbody/core/types.hpp>
 
 #include <Eigen/Dense>
