@@ -1,5 +1,6 @@
 /// Symmetric lower-triangle sparse × dense products (see core/sparse_product.hpp).
 #include <carbody/core/error.hpp>
+#include <carbody/core/parallel.hpp>
 #include <carbody/core/sparse_product.hpp>
 
 #include <algorithm>
@@ -92,16 +93,6 @@ std::vector<Index> entry_balanced_ranges(const SparseMatrix& lower, int parts) {
   return bounds;
 }
 
-/// Runs task(t) for t = 0 … T−1, on T − 1 new threads and the calling one.
-template <typename Task>
-void run_parallel(int T, const Task& task) {
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(T > 0 ? T - 1 : 0));
-  for (int t = 1; t < T; ++t) pool.emplace_back(task, t);
-  task(0);
-  for (auto& thread : pool) thread.join();
-}
-
 }  // namespace
 
 void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const Eigen::MatrixXd>& X,
@@ -131,19 +122,19 @@ void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const E
     const Index w = std::min(kMaxChunk, cols - first);
     const Index width = padded_width(w);
     x_rows.resize(n, width);
-    run_parallel(T, [&](int t) {
+    run_on_threads(T, [&](int t) {
       const Index begin = n * t / T, rows = n * (t + 1) / T - begin;
       x_rows.block(begin, 0, rows, w) = X.block(begin, first, rows, w);
       if (width > w) x_rows.block(begin, w, rows, width - w).setZero();
     });
-    run_parallel(T, [&](int t) {
+    run_on_threads(T, [&](int t) {
       const Index c0 = bounds[static_cast<std::size_t>(t)];
       RowMajorMatrix& y = partial[static_cast<std::size_t>(t)];
       y.setZero(n - c0, width);
       lower_product_range(lower, width, c0, bounds[static_cast<std::size_t>(t) + 1],
                           x_rows.data(), y.data());
     });
-    run_parallel(T, [&](int t) {
+    run_on_threads(T, [&](int t) {
       // Rows [begin, begin + rows) of the sum: buffer s holds rows ≥ c_s.
       const Index begin = n * t / T, end = n * (t + 1) / T;
       for (int s = 0; s < T; ++s) {

@@ -1,8 +1,8 @@
+#include <carbody/core/process_memory.hpp>
 #include <carbody/io/atomic_file.hpp>
 #include <carbody/io/modal_output.hpp>
 
 #include <nlohmann/json.hpp>
-#include <carbody/core/process_memory.hpp>
 
 #include <cmath>
 #include <iomanip>

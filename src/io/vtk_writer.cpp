@@ -18,6 +18,7 @@
 #include <array>
 #include <atomic>
 #include <carbody/core/error.hpp>
+#include <carbody/core/parallel.hpp>
 #include <carbody/io/atomic_file.hpp>
 #include <carbody/io/vtk_writer.hpp>
 #include <cmath>
@@ -579,10 +580,7 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
         next = jobs.size();  // the other threads stop after their current file
       }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < n_threads; ++t) pool.emplace_back(worker, t);
-    worker(0);
-    for (auto& thread : pool) thread.join();
+    run_on_threads(n_threads, worker);
     for (const std::exception_ptr& failure : failures)
       if (failure) std::rethrow_exception(failure);
   }

@@ -305,8 +305,8 @@ LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M,
     run.no_room = true;
     return run;
   }
-  log("block Krylov-Schur: nev=", nev, " (", required > 0 ? required : nev, " required), ncv=", block.ncv, ", block ", block.block_size, ", ",
-      deflated.cols(), " deflated");
+  log("block Krylov-Schur: nev=", nev, " (", required > 0 ? required : nev, " required), ncv=",
+      block.ncv, ", block ", block.block_size, ", ", deflated.cols(), " deflated");
   BlockKrylovSchurResult block_run;
   try {
     block_run = block_krylov_schur(inverse, M, deflated, block);
@@ -585,7 +585,6 @@ Index slice_size_of(const ModalOptions& options) {
   return options.slice_modes > 0 ? Index{options.slice_modes} : kAutoSliceModes;
 }
 
-/// Pairs of `pairs` with ω² > limit (ascending input, ascending output).
 /// Index of the first pair with ω² > limit (ascending pairs), size() when there is none.
 Index first_above(const EigenPairs& pairs, double limit) {
   Index first = 0;
@@ -593,6 +592,7 @@ Index first_above(const EigenPairs& pairs, double limit) {
   return first;
 }
 
+/// Pairs of `pairs` with ω² > limit (ascending input, ascending output).
 EigenPairs pairs_above(const EigenPairs& pairs, double limit) {
   const Index first = first_above(pairs, limit);
   EigenPairs above;
@@ -1076,7 +1076,7 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   // --- 1. Sturm count at fmax -------------------------------------------------------------------
   log("band solve: n=", n, ", nnz(K)=", K.nonZeros(), ", nnz(M)=", M.nonZeros(),
       " (lower), RSS ", current_rss_gb(), " GB");
-    auto counted_sturm = [&](double shift, SturmCountResult& count) {
+  auto counted_sturm = [&](double shift, SturmCountResult& count) {
     const auto start = Clock::now();
     count = sturm_count(K, M, shift);
     result.timings.sturm += seconds_since(start);

@@ -21,9 +21,9 @@
 ///            16-vector block solve.
 /// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]).
 #include <carbody/assembly/assembler.hpp>
+#include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/huge_pages.hpp>
 #include <carbody/core/process_memory.hpp>
-#include <carbody/assembly/element_loop.hpp>
 #include <carbody/io/modal_output.hpp>
 #include <carbody/io/vtk_writer.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
@@ -32,7 +32,6 @@
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/modal_solver.hpp>
 #include <carbody/solver/sturm_count.hpp>
-
 
 #include <chrono>
 #include <cmath>
@@ -51,7 +50,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
 
 int usage() {
   std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--out DIR] [--prims] [--no-ref]\n";

@@ -78,7 +78,7 @@ struct BlockKrylovSchurOptions {
   /// Called after each Rayleigh–Ritz (cycle number from 0, required pairs converged so far,
   /// required):
   /// progress for the caller's log, at millions of DOF a cycle takes minutes. May be empty.
-  std::function<void(int cycle, Eigen::Index converged, Eigen::Index nev)> on_cycle;
+  std::function<void(int cycle, Eigen::Index converged, Eigen::Index required)> on_cycle;
 };
 
 struct BlockKrylovSchurResult {
