@@ -22,7 +22,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 
@@ -34,10 +33,8 @@ namespace {
 
 constexpr double kTestElementSize = 0.5;  // [m]: ~2k nodes, solves in seconds
 
-/// A fresh directory per process: CTest runs each TEST of this file in its own process, in parallel.
-std::string work_directory(const std::string& name) {
-  return carbody::testing::fresh_directory(name + "_" + std::to_string(::getpid()));
-}
+/// A fresh directory (per process: carbody::testing::fresh_directory).
+std::string work_directory(const std::string& name) { return carbody::testing::fresh_directory(name); }
 
 /// The default parameters with soft mounts, spread so that no two items share a frequency.
 CoachParameters test_parameters() {

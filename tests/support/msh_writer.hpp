@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace carbody::testing {
 
 struct MshElement {
@@ -54,9 +56,13 @@ inline MshFile line_mesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int
   return msh;
 }
 
-/// A fresh empty directory under the system temp dir.
+/// A fresh empty directory under the system temp dir, one per process: CTest runs every TEST in
+/// its own process and in parallel, so tests sharing a fixture (e.g. the VtkOutput model, written
+/// on first use) must not write into each other's directory — a shared name made
+/// VtkOutput.OptionsAndStaleFilesOfAnEarlierRun read a mesh file that another process was rewriting.
 inline std::string fresh_directory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("carbody_test_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("carbody_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
