@@ -38,9 +38,18 @@ CholmodShiftInvert::CholmodShiftInvert(const SparseMatrix& K, const SparseMatrix
                                             << ") must be square and of the same size");
 }
 
-CholmodShiftInvert::~CholmodShiftInvert() = default;
+CholmodShiftInvert::~CholmodShiftInvert() { free_solve_workspace(); }
+
+void CholmodShiftInvert::free_solve_workspace() const {
+  if (!m_factor) return;
+  cholmod_common& common = m_factor->cholmod();
+  cholmod_free_dense(&m_solution, &common);
+  cholmod_free_dense(&m_solve_work_y, &common);
+  cholmod_free_dense(&m_solve_work_e, &common);
+}
 
 void CholmodShiftInvert::release() {
+  free_solve_workspace();
   m_factor.reset();
   free_storage(m_shifted);
   m_analysed = false;
@@ -121,14 +130,41 @@ void CholmodShiftInvert::perform_op(const double* x_in, double* y_out) const {
 }
 
 Eigen::MatrixXd CholmodShiftInvert::solve(const Eigen::MatrixXd& X) const {
-  CARBODY_ASSERT(m_factor && m_analysed);
-  CARBODY_REQUIRE(X.rows() == rows(), "CholmodShiftInvert::solve: right-hand side has "
-                                          << X.rows() << " rows, the operator " << rows());
-  // One cholmod_solve with X.cols() right-hand sides: the supernodal triangular solves then run
-  // as BLAS-3 (PERFORMANCE.md: ~4x cheaper per vector than single solves).
-  Eigen::MatrixXd Y = m_factor->solve(X);
-  m_n_solves += static_cast<long>(X.cols());
+  Eigen::MatrixXd Y(X.rows(), X.cols());
+  solve_into(X, Y);
   return Y;
+}
+
+void CholmodShiftInvert::solve_into(const ConstBlockRef& X, BlockRef Y) const {
+  CARBODY_ASSERT(m_factor && m_analysed);
+  CARBODY_REQUIRE(X.rows() == rows() && Y.rows() == rows() && Y.cols() == X.cols(),
+                  "CholmodShiftInvert::solve_into: right-hand sides " << X.rows() << "x" << X.cols()
+                      << ", solution " << Y.rows() << "x" << Y.cols() << ", operator " << rows());
+  if (X.cols() == 0) return;
+  // A cholmod_dense view of X (as Eigen's viewAsCholmod; the leading dimension may exceed n).
+  cholmod_dense rhs{};
+  rhs.nrow = static_cast<std::size_t>(X.rows());
+  rhs.ncol = static_cast<std::size_t>(X.cols());
+  rhs.d = static_cast<std::size_t>(X.outerStride());
+  rhs.nzmax = rhs.d * rhs.ncol;
+  rhs.x = const_cast<double*>(X.data());  // read only: CHOLMOD's B is an input
+  rhs.xtype = CHOLMOD_REAL;
+  rhs.dtype = CHOLMOD_DOUBLE;
+  cholmod_common& common = m_factor->cholmod();
+  // One solve with X.cols() right-hand sides: the supernodal triangular solves then run as
+  // BLAS-3 (PERFORMANCE.md: ~4x cheaper per vector than single solves).
+  const int ok = cholmod_solve2(CHOLMOD_A, m_factor->factor(), &rhs, nullptr, &m_solution, nullptr,
+                                &m_solve_work_y, &m_solve_work_e, &common);
+  if (!ok || m_solution == nullptr) {
+    std::ostringstream message;
+    message << "CHOLMOD solve with the factor of K - sigma M failed (n = " << rows() << ", "
+            << X.cols() << " right-hand sides): " << cholmod_status_text(common.status);
+    throw NumericalError(message.str());
+  }
+  Y = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
+      static_cast<const double*>(m_solution->x), rows(), X.cols(),
+      Eigen::OuterStride<>(static_cast<Eigen::Index>(m_solution->d)));
+  m_n_solves += static_cast<long>(X.cols());
 }
 
 }  // namespace carbody

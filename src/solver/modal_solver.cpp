@@ -496,7 +496,7 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
                                        const Eigen::MatrixXd& modes) {
   const Index count = omega2.size();
   Eigen::VectorXd rho(count);
-  Eigen::MatrixXd mass_block, residual_block;
+  Eigen::MatrixXd mass_block, residual_block, R;
   const Index block_width = verification_block_width(M.rows());
   for (Index first = 0; first < count; first += block_width) {
     const Index width = std::min(block_width, count - first);
@@ -504,7 +504,8 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
     mass_block.resize(block.rows(), width);
     symmetric_lower_product(M, block, mass_block);
     const Eigen::VectorXd mass_norm2 = block.cwiseProduct(mass_block).colwise().sum().transpose();
-    Eigen::MatrixXd R = inverse.solve(mass_block);  // C φ
+    R.resize(block.rows(), width);
+    inverse.solve_into(mass_block, R);  // C φ
     Eigen::VectorXd theta(width);
     for (Index j = 0; j < width; ++j) {
       theta[j] = 1.0 / (omega2[first + j] - sigma);

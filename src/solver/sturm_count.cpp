@@ -18,6 +18,7 @@
 
 #include <dmumps_c.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <sstream>
@@ -238,14 +239,21 @@ void MumpsShiftInvert::perform_op(const double* x_in, double* y_out) const {
 }
 
 Eigen::MatrixXd MumpsShiftInvert::solve(const Eigen::MatrixXd& X) const {
+  Eigen::MatrixXd Y(X.rows(), X.cols());
+  solve_into(X, Y);
+  return Y;
+}
+
+void MumpsShiftInvert::solve_into(const ConstBlockRef& X, BlockRef Y) const {
   CARBODY_REQUIRE(m_instance != nullptr, "MumpsShiftInvert::solve: no factor (call factorize)");
-  CARBODY_REQUIRE(X.rows() == rows(), "MumpsShiftInvert::solve: right-hand side has "
-                                          << X.rows() << " rows, the operator " << rows());
-  Eigen::MatrixXd Y = X;  // MUMPS overwrites the right-hand sides with the solution
-  if (X.cols() == 0) return Y;
+  CARBODY_REQUIRE(X.rows() == rows() && Y.rows() == rows() && Y.cols() == X.cols(),
+                  "MumpsShiftInvert::solve: right-hand sides " << X.rows() << "x" << X.cols()
+                      << ", solution " << Y.rows() << "x" << Y.cols() << ", operator " << rows());
+  Y = X;  // MUMPS overwrites the right-hand sides with the solution
+  if (X.cols() == 0) return;
   DMUMPS_STRUC_C& id = m_instance->id;
   id.nrhs = static_cast<MUMPS_INT>(X.cols());
-  id.lrhs = static_cast<MUMPS_INT>(X.rows());
+  id.lrhs = static_cast<MUMPS_INT>(std::max(Y.outerStride(), Y.rows()));
   id.rhs = Y.data();
   id.job = kJobSolve;
   dmumps_c(&id);
@@ -257,7 +265,6 @@ Eigen::MatrixXd MumpsShiftInvert::solve(const Eigen::MatrixXd& X) const {
     throw NumericalError(message.str());
   }
   m_n_solves += static_cast<long>(X.cols());
-  return Y;
 }
 
 SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2) {

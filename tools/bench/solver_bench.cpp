@@ -13,6 +13,8 @@
 /// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR] [--prims]
 ///        [--block P]
 ///   --block P: ModalOptions::block_size (0 = Spectra's single-vector Lanczos).
+///   --tolerance T: ModalOptions::tolerance (Krylov convergence, relative to θ).
+///   --basis-gb G: ModalOptions::max_basis_gb (the block Krylov basis cap).
 ///   --no-ref: skip the reference factorisations (at millions of DOF they add two factorisations
 ///            to the run); the solve's own CHOLMOD factorisation at σ₀ (slice 1) is the reference.
 ///   --single: ModalOptions::allow_slicing = false (the single-shift solver, "before").
@@ -52,7 +54,7 @@ double seconds_since(Clock::time_point start) {
 }
 
 int usage() {
-  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--out DIR] [--prims] [--no-ref]\n";
+  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--tolerance T] [--basis-gb G] [--out DIR] [--prims] [--no-ref]\n";
   return 2;
 }
 
@@ -69,6 +71,8 @@ int main(int argc, char** argv) {
   bool reference_run = true;
   int slice_modes = 0;
   int block_size = -1;  // -1: the ModalOptions default
+  double tolerance = -1.0;
+  double basis_gb = -1.0;
   std::string out_dir;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -78,6 +82,8 @@ int main(int argc, char** argv) {
     else if (arg == "--no-ref") reference_run = false;
     else if (arg == "--slice-modes" && i + 1 < argc) slice_modes = std::atoi(argv[++i]);
     else if (arg == "--block" && i + 1 < argc) block_size = std::atoi(argv[++i]);
+    else if (arg == "--tolerance" && i + 1 < argc) tolerance = std::atof(argv[++i]);
+    else if (arg == "--basis-gb" && i + 1 < argc) basis_gb = std::atof(argv[++i]);
     else if (arg == "--out" && i + 1 < argc) out_dir = argv[++i];
     else return usage();
   }
@@ -146,6 +152,8 @@ int main(int argc, char** argv) {
     options.allow_slicing = !single;
     options.slice_modes = slice_modes;
     if (block_size >= 0) options.block_size = block_size;
+    if (tolerance > 0.0) options.tolerance = tolerance;
+    if (basis_gb > 0.0) options.max_basis_gb = basis_gb;
     options.verbose = true;
     clock = Clock::now();
     outcome.modal = solve_modal_band(system.K, system.M, options);

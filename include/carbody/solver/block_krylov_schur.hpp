@@ -148,7 +148,7 @@ class Run {
     fill_random(W, m_generator);
     symmetric_lower_product(m_M, W, m_MU);
     auto clock = Clock::now();
-    W = inverse.solve(m_MU);
+    inverse.solve_into(m_MU, W);
     result.solve_seconds += seconds_since(clock);
     ++result.n_block_solves;
     result.n_solved_vectors += static_cast<long>(m_p);
@@ -181,7 +181,7 @@ class Run {
   bool expand(const Operator& inverse, Index& m, BlockKrylovSchurResult& result) {
     auto clock = Clock::now();
     auto W = m_V.middleCols(m + m_p, m_p);
-    W = inverse.solve(m_MU);  // C U = (K − σM)⁻¹ M U
+    inverse.solve_into(m_MU, W);  // C U = (K − σM)⁻¹ M U
     result.solve_seconds += seconds_since(clock);
     clock = Clock::now();
     ++result.n_block_solves;
@@ -462,7 +462,8 @@ class Run {
 }  // namespace block_krylov_detail
 
 /// Runs the block Krylov–Schur iteration described above on C = (K − σM)⁻¹M, where
-/// `inverse.solve(X)` = (K − σM)⁻¹ X, deflating the M-orthonormal columns of `deflated`.
+/// `inverse.solve_into(X, Y)` sets Y = (K − σM)⁻¹ X (CholmodShiftInvert, MumpsShiftInvert),
+/// deflating the M-orthonormal columns of `deflated`.
 template <typename Operator>
 BlockKrylovSchurResult block_krylov_schur(const Operator& inverse, const SparseMatrix& M,
                                           const Eigen::Ref<const Eigen::MatrixXd>& deflated,

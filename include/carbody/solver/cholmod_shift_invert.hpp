@@ -2,6 +2,7 @@
 /// Spectra operator (MatOp concept: rows(), set_shift(), perform_op()) computing y = (K − σM)⁻¹ x
 /// through a CHOLMOD supernodal LLᵀ (METIS ordering) of K − σM. Requires K − σM SPD (σ < 0 for a
 /// free-free model). The symbolic analysis is done once and reused across shifts.
+#include <carbody/core/dense_blas.hpp>
 #include <carbody/core/types.hpp>
 
 #include <Eigen/CholmodSupport>
@@ -37,6 +38,12 @@ public:
   void perform_op(const double* x_in, double* y_out) const;
   /// Block solve Y = (K − σM)⁻¹ X.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& X) const;
+  /// Block solve into the caller's storage: Y = (K − σM)⁻¹ X, Y of X's size (it may be a column
+  /// block of a larger matrix, e.g. the next block of a Krylov basis). X is handed to CHOLMOD
+  /// without a copy and CHOLMOD's solution and workspace (cholmod_solve2's X, Y and E) are kept
+  /// between calls until release(): the block solves of a Krylov run allocate nothing. Fresh
+  /// n × p matrices per solve cost page faults on every call (at 3.68M DOF three of 236 MB).
+  void solve_into(const ConstBlockRef& X, BlockRef Y) const;
   long n_solves() const { return m_n_solves; }
 
 private:
@@ -46,12 +53,17 @@ private:
   /// Eigen's wrapper with its cholmod_factor exposed (for the memory figure).
   class Factor : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
    public:
-    const cholmod_factor* factor() const { return m_cholmodFactor; }
+    cholmod_factor* factor() const { return m_cholmodFactor; }
   };
+  /// Frees cholmod_solve2's kept solution and workspace (before the factor and its common).
+  void free_solve_workspace() const;
   std::unique_ptr<Factor> m_factor;
   bool m_analysed = false;
   bool m_factorized = false;
   mutable long m_n_solves = 0;
+  mutable cholmod_dense* m_solution = nullptr;    ///< cholmod_solve2's X, reused
+  mutable cholmod_dense* m_solve_work_y = nullptr;  ///< cholmod_solve2's Y workspace
+  mutable cholmod_dense* m_solve_work_e = nullptr;  ///< cholmod_solve2's E workspace
 };
 
 }  // namespace carbody

@@ -12,6 +12,7 @@
 /// LLᵀ only, and its simplicial LDLᵀ has no pivoting (unstable for indefinite K − sM) and no
 /// BLAS-3: 9.2 s against 4.3 s for MUMPS on an 82k-DOF shell box (solver_bench, this machine).
 /// Both classes live in this file because they are one MUMPS factorisation with two uses.
+#include <carbody/core/dense_blas.hpp>
 #include <carbody/core/types.hpp>
 
 #include <Eigen/Dense>
@@ -62,6 +63,9 @@ public:
   /// Block solve Y = (K − sM)⁻¹ X (one MUMPS solve with X.cols() right-hand sides).
   /// Throws NumericalError if MUMPS fails.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& X) const;
+  /// Block solve into the caller's storage, Y of X's size (a column block of a larger matrix is
+  /// fine: MUMPS solves in place with LRHS = its leading dimension).
+  void solve_into(const ConstBlockRef& X, BlockRef Y) const;
   long n_solves() const { return m_n_solves; }
   /// Entries of the current factor (INFOG(29)); 0 when not factorised.
   double factor_entries() const { return m_factor_entries; }

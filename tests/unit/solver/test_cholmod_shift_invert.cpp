@@ -82,6 +82,40 @@ TEST(CholmodShiftInvert, BlockSolveMatchesDenseSolveAndCountsColumns) {
   EXPECT_EQ(op.n_solves(), 5);
 }
 
+TEST(CholmodShiftInvert, SolveIntoWritesAColumnBlockAndReusesItsWorkspaceAcrossWidths) {
+  // Right-hand sides and solutions as column blocks of larger matrices (a Krylov basis), widths
+  // changing between calls (CHOLMOD's kept solution and workspace are resized), the columns
+  // outside the block untouched; a re-factorisation at another shift is used by the next call.
+  const int n = 50;
+  const Eigen::MatrixXd K_dense = random_spd(n, 0.1, 4u);
+  const Eigen::MatrixXd M_dense = random_spd(n, 0.05, 5u);
+  const SparseMatrix K = sparse_lower(K_dense);
+  const SparseMatrix M = sparse_lower(M_dense);
+  CholmodShiftInvert op(K, M);
+  Eigen::MatrixXd X(n, 9);
+  for (int c = 0; c < 9; ++c) X.col(c) = Eigen::VectorXd::LinSpaced(n, 1.0 + c, -2.0 * c);
+  long expected_solves = 0;
+  for (double sigma : {-0.4, -2.0}) {
+    op.set_shift(sigma);
+    const Eigen::MatrixXd reference = (K_dense - sigma * M_dense).ldlt().solve(X);
+    for (int width : {4, 1, 6, 6}) {
+      Eigen::MatrixXd basis = Eigen::MatrixXd::Constant(n, 10, 7.0);
+      op.solve_into(X.middleCols(2, width), basis.middleCols(3, width));
+      expected_solves += width;
+      EXPECT_LT((basis.middleCols(3, width) - reference.middleCols(2, width)).norm(),
+                1e-12 * reference.norm())
+          << "sigma " << sigma << ", width " << width;
+      EXPECT_TRUE((basis.leftCols(3).array() == 7.0).all());
+      EXPECT_TRUE((basis.rightCols(10 - 3 - width).array() == 7.0).all());
+    }
+  }
+  EXPECT_EQ(op.n_solves(), expected_solves);
+  Eigen::MatrixXd wrong(n, 2);
+  EXPECT_THROW(op.solve_into(X.leftCols(3), wrong), InputError);
+  op.release();
+  EXPECT_FALSE(op.factorized());
+}
+
 TEST(CholmodShiftInvert, NewShiftRefactorisesWithTheSameAnalysis) {
   // K tridiagonal, M diagonal: the pattern of K − σM is the union of both.
   const int n = 30;

@@ -137,6 +137,29 @@ TEST(MumpsShiftInvert, SolvesAnIndefiniteShiftLikeADenseSolve) {
   EXPECT_EQ(factor.n_solves(), 4);
 }
 
+TEST(MumpsShiftInvert, SolveIntoWritesAColumnBlockOfALargerMatrix) {
+  // The solution lands in columns [2, 5) of a wider matrix (leading dimension n, MUMPS's LRHS),
+  // the other columns untouched, and equals a dense solve of the indefinite K − sM.
+  const int n = 80;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, 3e4);
+  const SparseMatrix M = test::consistent_rod_mass(n, 0.4);
+  const std::vector<double> omega2 = test::consistent_rod_omega2(n, 3e4, 0.4);
+  const double shift = 0.5 * (omega2[6] + omega2[7]);
+  const Eigen::MatrixXd A = Eigen::MatrixXd(SparseMatrix(K.selfadjointView<Eigen::Lower>())) -
+                            shift * Eigen::MatrixXd(SparseMatrix(M.selfadjointView<Eigen::Lower>()));
+  MumpsShiftInvert factor(K, M);
+  ASSERT_TRUE(factor.factorize(shift).ok);
+  Eigen::MatrixXd X(n, 3);
+  for (int c = 0; c < 3; ++c) X.col(c) = Eigen::VectorXd::LinSpaced(n, 0.5 * c, 1.0 - c);
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Constant(n, 7, -3.0);
+  factor.solve_into(X, basis.middleCols(2, 3));
+  const Eigen::MatrixXd reference = A.fullPivLu().solve(X);
+  EXPECT_LT((basis.middleCols(2, 3) - reference).norm(), 1e-9 * reference.norm());
+  EXPECT_TRUE((basis.leftCols(2).array() == -3.0).all());
+  EXPECT_TRUE((basis.rightCols(2).array() == -3.0).all());
+  EXPECT_EQ(factor.n_solves(), 3);
+}
+
 TEST(MumpsShiftInvert, ReusedOrderingGivesTheSameCountsAndSolvesAtOtherShifts) {
   const int n = 200;
   const SparseMatrix K = test::fixed_free_chain_stiffness(n, 1e6);
