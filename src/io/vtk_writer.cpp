@@ -237,18 +237,28 @@ vtkSmartPointer<vtkUnstructuredGrid> build_grid(const Mesh& mesh, const CellTabl
   return grid;
 }
 
+/// Compression of a written grid: modes.vtu, the file users keep, is zlib level 1 (VTK's
+/// default is 5); the animation step files, written again for every run and 9 per animated mode,
+/// are LZ4: at 204k DOF (34k nodes, 20 animated modes, 180 step files) the output took 2.3–2.7 s
+/// with zlib level 1 for everything and 0.46–0.48 s with LZ4 for everything, for 250 MB instead of
+/// 149 MB (ParaView ≥ 5.5 / VTK ≥ 8.1 read both).
+enum class Compression { ZLibFastest, LZ4 };
+
 /// Writes `grid` to `path` through a temporary file and a rename (io/atomic_file.hpp contract).
-void write_grid_atomically(vtkUnstructuredGrid* grid, const std::string& path) {
+void write_grid_atomically(vtkUnstructuredGrid* grid, const std::string& path,
+                           Compression compression) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetInputData(grid);
   writer->SetFileName(temporary.c_str());
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary, not base64
-  writer->SetCompressorTypeToZLib();
-  // zlib level 1 (VTK's default is 5): the fastest zlib level, for the output time at millions of
-  // DOF (74 s for 71 modes at 3.68M DOF with level 1; the gain over level 5 was not measured).
-  writer->SetCompressionLevel(1);
+  if (compression == Compression::LZ4) {
+    writer->SetCompressorTypeToLZ4();
+  } else {
+    writer->SetCompressorTypeToZLib();
+    writer->SetCompressionLevel(1);
+  }
   writer->SetHeaderTypeToUInt64();  // blocks of arrays larger than 4 GB stay addressable
   writer->SetIdTypeToInt32();       // connectivity and offsets: half the size of vtkIdType
   const int written = writer->Write();
@@ -518,7 +528,7 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
   if (quality)
     field_data->AddArray(string_array("quality_status_legend", {"pass", "warn", "fail"}));
 
-  write_grid_atomically(grid, (directory / "modes.vtu").string());
+  write_grid_atomically(grid, (directory / "modes.vtu").string(), Compression::ZLibFastest);
   grid = nullptr;  // release the mode arrays before the step files
 
   // --- modes_anim/ and modes.pvd ---------------------------------------------------------------
@@ -573,7 +583,8 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
           step_field->AddArray(int_array("mode_number", {i + 1}));
           step_field->AddArray(double_array("frequency_hz", {frequencies[i]}));
           step_field->AddArray(double_array("phase_factor", {phase[k]}));
-          write_grid_atomically(grid, (anim_directory / step_file_name(i, k, n_modes, steps)).string());
+          write_grid_atomically(grid, (anim_directory / step_file_name(i, k, n_modes, steps)).string(),
+                                Compression::LZ4);
         }
       } catch (...) {
         failures[static_cast<std::size_t>(thread)] = std::current_exception();

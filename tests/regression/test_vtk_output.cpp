@@ -25,6 +25,7 @@
 #include <carbody/quality/quality_report.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -401,6 +402,35 @@ TEST(VtkOutput, PvdSeriesReadsBackThroughVtkReaders) {
     }
   }
   EXPECT_LT(max_difference, kFloatTolerance);
+}
+
+/// The `compressor` attribute of a VTK XML file's VTKFile element (its first line of text), or ""
+/// when there is none.
+std::string vtk_compressor(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::string header(512, '\0');
+  file.read(header.data(), static_cast<std::streamsize>(header.size()));
+  header.resize(static_cast<std::size_t>(file.gcount()));
+  const std::string key = "compressor=\"";
+  const std::size_t start = header.find(key);
+  if (start == std::string::npos) return "";
+  const std::size_t end = header.find('"', start + key.size());
+  return header.substr(start + key.size(), end - start - key.size());
+}
+
+TEST(VtkOutput, ModesFileIsZlibAndAnimationStepsAreLz4) {
+  // modes.vtu (kept) compact, the 9-per-mode step files fast to write (vtk_writer.cpp).
+  const Solved& s = solved();
+  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  const std::string dir = fresh_directory("vtk_compressors");
+  write_mode_files(dir, s.model, s.outcome, nullptr);
+  EXPECT_EQ(vtk_compressor(dir + "/modes.vtu"), "vtkZLibDataCompressor");
+  int step_files = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(dir) / "modes_anim")) {
+    EXPECT_EQ(vtk_compressor(entry.path().string()), "vtkLZ4DataCompressor") << entry.path();
+    ++step_files;
+  }
+  EXPECT_GT(step_files, 0);
 }
 
 TEST(VtkOutput, OptionsAndStaleFilesOfAnEarlierRun) {

@@ -4,8 +4,7 @@
 ///
 /// Files (all written atomically: VTK writes `name.tmp.<pid>`, which is then renamed):
 ///  - `DIR/modes.vtu`: the model and all modes. VTK's vtkXMLUnstructuredGridWriter, appended
-///  binary,
-///    zlib-compressed, Int32 connectivity, UInt64 block headers.
+///    binary, zlib-compressed (level 1), Int32 connectivity, UInt64 block headers.
 ///  - `DIR/modes_anim/mode_MMM_step_KK.vtu` and `DIR/modes.pvd`: for the first
 ///    VtkOutputOptions::max_animated_modes modes (default 20; later modes are in modes.vtu only),
 ///    N = phase_steps (default 16) phase steps of one period. Step k of mode m (1-based) carries
@@ -14,7 +13,8 @@
 ///        timestep = m + k/N,
 ///    so the integer part of ParaView's time is the mode number. Steps with the same sin(2πk/N)
 ///    (k and N/2 − k, the zero crossings) share one file: for N = 16 each mode writes 9 files.
-///    Field data of a step file: mode_number, frequency_hz, phase_factor = sin(2πk/N).
+///    Field data of a step file: mode_number, frequency_hz, phase_factor = sin(2πk/N). The step
+///    files are LZ4-compressed (5× faster to write than zlib, ~1.7× larger; src/io/vtk_writer.cpp).
 ///    Stale step files (same naming pattern) of an earlier run are removed; modes.pvd is written
 ///    last, so it never lists a missing file.
 ///
