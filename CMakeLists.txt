@@ -151,6 +151,9 @@ target_link_libraries(carbody PRIVATE carbody_pipeline carbody_mesh_gen CLI11::C
 # a measuring tool, not a test --------------------------------------------------------------------
 add_executable(solver_bench tools/bench/solver_bench.cpp)
 target_link_libraries(solver_bench PRIVATE carbody_pipeline carbody_warnings)
+# the machine limits behind it (first touch of memory, streaming BLAS): a measuring tool too
+add_executable(memory_bench tools/bench/memory_bench.cpp)
+target_link_libraries(memory_bench PRIVATE carbody_core carbody_warnings)
 
 if(CARBODY_BUILD_TESTS)
   enable_testing()
