@@ -123,9 +123,11 @@ constexpr double kOrthogonalityLimit = 1e-6;
 constexpr Index kResidualBlock = 32;
 
 /// Columns per block of the checks made while a factor is alive (verified_pairs,
-/// shift_invert_residuals_with): kResidualBlock, but each n × width work matrix (about ten of
-/// them with the product buffers and the solve's temporaries) held to ~240 MB. At 3.68M DOF the
-/// 32-column blocks took the paper-size coach from 20.2 GB (Krylov phase) to a 22.7 GB peak.
+/// shift_invert_residuals_with): kResidualBlock, but each n × width work matrix (six of them:
+/// the M products, the residual block, and CHOLMOD's kept solution and solve workspace,
+/// CholmodShiftInvert::solve_into) held to ~240 MB. At 3.68M DOF the 32-column blocks took the
+/// paper-size coach from 20.2 GB (Krylov phase) to a 22.7 GB peak (session 3, before the solve
+/// wrote into the caller's storage).
 Index verification_block_width(Index n) {
   constexpr double kWorkMatrixBytes = 2.4e8;
   const Index width = static_cast<Index>(kWorkMatrixBytes / (8.0 * std::max<Index>(n, 1)));
