@@ -45,13 +45,27 @@ Eigen::MatrixXd dense_symmetric(const SparseMatrix& lower) {
   return Eigen::MatrixXd(full);
 }
 
+/// A random sparse SPD pencil: K (fill 0.1–0.15) and M (fill 0.05) with their dense copies.
+struct RandomPencil {
+  Eigen::MatrixXd K_dense, M_dense;
+  SparseMatrix K, M;
+};
+
+RandomPencil random_pencil(int n, double stiffness_fill, unsigned seed) {
+  RandomPencil pencil;
+  pencil.K_dense = random_spd(n, stiffness_fill, seed);
+  pencil.M_dense = random_spd(n, 0.05, seed + 1);
+  pencil.K = sparse_lower(pencil.K_dense);
+  pencil.M = sparse_lower(pencil.M_dense);
+  return pencil;
+}
+
 TEST(CholmodShiftInvert, PerformOpMatchesDenseSolveOnSmallSpdPencil) {
   const int n = 40;
-  const Eigen::MatrixXd K_dense = random_spd(n, 0.15, 1u);
-  const Eigen::MatrixXd M_dense = random_spd(n, 0.05, 2u);
-  const SparseMatrix K = sparse_lower(K_dense);
-  const SparseMatrix M = sparse_lower(M_dense);
-  CholmodShiftInvert op(K, M);
+  const RandomPencil pencil = random_pencil(n, 0.15, 1u);
+  const Eigen::MatrixXd& K_dense = pencil.K_dense;
+  const Eigen::MatrixXd& M_dense = pencil.M_dense;
+  CholmodShiftInvert op(pencil.K, pencil.M);
   EXPECT_EQ(op.rows(), n);
   EXPECT_EQ(op.cols(), n);
 
@@ -87,17 +101,14 @@ TEST(CholmodShiftInvert, SolveIntoWritesAColumnBlockAndReusesItsWorkspaceAcrossW
   // changing between calls (CHOLMOD's kept solution and workspace are resized), the columns
   // outside the block untouched; a re-factorisation at another shift is used by the next call.
   const int n = 50;
-  const Eigen::MatrixXd K_dense = random_spd(n, 0.1, 4u);
-  const Eigen::MatrixXd M_dense = random_spd(n, 0.05, 5u);
-  const SparseMatrix K = sparse_lower(K_dense);
-  const SparseMatrix M = sparse_lower(M_dense);
-  CholmodShiftInvert op(K, M);
+  const RandomPencil pencil = random_pencil(n, 0.1, 4u);
+  CholmodShiftInvert op(pencil.K, pencil.M);
   Eigen::MatrixXd X(n, 9);
   for (int c = 0; c < 9; ++c) X.col(c) = Eigen::VectorXd::LinSpaced(n, 1.0 + c, -2.0 * c);
   long expected_solves = 0;
   for (double sigma : {-0.4, -2.0}) {
     op.set_shift(sigma);
-    const Eigen::MatrixXd reference = (K_dense - sigma * M_dense).ldlt().solve(X);
+    const Eigen::MatrixXd reference = (pencil.K_dense - sigma * pencil.M_dense).ldlt().solve(X);
     for (int width : {4, 1, 6, 6}) {
       Eigen::MatrixXd basis = Eigen::MatrixXd::Constant(n, 10, 7.0);
       op.solve_into(X.middleCols(2, width), basis.middleCols(3, width));

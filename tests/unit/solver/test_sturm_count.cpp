@@ -12,6 +12,26 @@
 namespace carbody {
 namespace {
 
+/// Consistent-mass rod (fixed–free chain, n elements) at a shift halfway between modes
+/// `below` and `below + 1`: K − sM is indefinite with `below` negative pivots; A = K − sM dense.
+struct IndefiniteRod {
+  SparseMatrix K, M;
+  double shift = 0.0;
+  Eigen::MatrixXd A;
+};
+
+IndefiniteRod indefinite_rod(int n, double stiffness, double mass, int below) {
+  IndefiniteRod rod;
+  rod.K = test::fixed_free_chain_stiffness(n, stiffness);
+  rod.M = test::consistent_rod_mass(n, mass);
+  const std::vector<double> omega2 = test::consistent_rod_omega2(n, stiffness, mass);
+  rod.shift = 0.5 * (omega2[below - 1] + omega2[below]);
+  const SparseMatrix K_full = rod.K.selfadjointView<Eigen::Lower>();
+  const SparseMatrix M_full = rod.M.selfadjointView<Eigen::Lower>();
+  rod.A = Eigen::MatrixXd(K_full) - rod.shift * Eigen::MatrixXd(M_full);
+  return rod;
+}
+
 TEST(SturmCount, DiagonalPencilCountsRatiosBelowShift) {
   // K = diag(k_i), M = diag(m_i): eigenvalues k_i/m_i = 1, 2, ..., 10 (in scrambled order).
   const std::vector<double> ratio = {7, 3, 10, 1, 5, 9, 2, 8, 4, 6};
@@ -111,14 +131,10 @@ TEST(SturmCount, ShiftOnAnEigenvalueReportsANullPivot) {
 TEST(MumpsShiftInvert, SolvesAnIndefiniteShiftLikeADenseSolve) {
   // Consistent-mass rod at a shift between modes 20 and 21: K − sM indefinite, 20 negative pivots.
   const int n = 150;
-  const SparseMatrix K = test::fixed_free_chain_stiffness(n, 2e5);
-  const SparseMatrix M = test::consistent_rod_mass(n, 0.7);
-  const std::vector<double> omega2 = test::consistent_rod_omega2(n, 2e5, 0.7);
-  const double shift = 0.5 * (omega2[19] + omega2[20]);
-  const SparseMatrix K_full = K.selfadjointView<Eigen::Lower>();
-  const SparseMatrix M_full = M.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd A = Eigen::MatrixXd(K_full) - shift * Eigen::MatrixXd(M_full);
-  MumpsShiftInvert factor(K, M);
+  const IndefiniteRod rod = indefinite_rod(n, 2e5, 0.7, 20);
+  const double shift = rod.shift;
+  const Eigen::MatrixXd& A = rod.A;
+  MumpsShiftInvert factor(rod.K, rod.M);
   EXPECT_FALSE(factor.factorized());
   const SturmCountResult count = factor.factorize(shift);
   ASSERT_TRUE(count.ok) << count.message;
@@ -141,19 +157,14 @@ TEST(MumpsShiftInvert, SolveIntoWritesAColumnBlockOfALargerMatrix) {
   // The solution lands in columns [2, 5) of a wider matrix (leading dimension n, MUMPS's LRHS),
   // the other columns untouched, and equals a dense solve of the indefinite K − sM.
   const int n = 80;
-  const SparseMatrix K = test::fixed_free_chain_stiffness(n, 3e4);
-  const SparseMatrix M = test::consistent_rod_mass(n, 0.4);
-  const std::vector<double> omega2 = test::consistent_rod_omega2(n, 3e4, 0.4);
-  const double shift = 0.5 * (omega2[6] + omega2[7]);
-  const Eigen::MatrixXd A = Eigen::MatrixXd(SparseMatrix(K.selfadjointView<Eigen::Lower>())) -
-                            shift * Eigen::MatrixXd(SparseMatrix(M.selfadjointView<Eigen::Lower>()));
-  MumpsShiftInvert factor(K, M);
-  ASSERT_TRUE(factor.factorize(shift).ok);
+  const IndefiniteRod rod = indefinite_rod(n, 3e4, 0.4, 7);
+  MumpsShiftInvert factor(rod.K, rod.M);
+  ASSERT_TRUE(factor.factorize(rod.shift).ok);
   Eigen::MatrixXd X(n, 3);
   for (int c = 0; c < 3; ++c) X.col(c) = Eigen::VectorXd::LinSpaced(n, 0.5 * c, 1.0 - c);
   Eigen::MatrixXd basis = Eigen::MatrixXd::Constant(n, 7, -3.0);
   factor.solve_into(X, basis.middleCols(2, 3));
-  const Eigen::MatrixXd reference = A.fullPivLu().solve(X);
+  const Eigen::MatrixXd reference = rod.A.fullPivLu().solve(X);
   EXPECT_LT((basis.middleCols(2, 3) - reference).norm(), 1e-9 * reference.norm());
   EXPECT_TRUE((basis.leftCols(2).array() == -3.0).all());
   EXPECT_TRUE((basis.rightCols(2).array() == -3.0).all());
