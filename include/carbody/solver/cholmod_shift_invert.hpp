@@ -50,7 +50,7 @@ private:
   const SparseMatrix& m_K;
   const SparseMatrix& m_M;
   SparseMatrix m_shifted;
-  /// Eigen's wrapper with its cholmod_factor exposed (for the memory figure).
+  /// Eigen's wrapper with its cholmod_factor exposed (for the memory figure and cholmod_solve2).
   class Factor : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
    public:
     cholmod_factor* factor() const { return m_cholmodFactor; }
