@@ -10,7 +10,6 @@
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/quality/quality_output.hpp>
 
-
 #include <cctype>
 #include <chrono>
 #include <filesystem>
@@ -32,7 +31,6 @@ public:
 private:
   std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
 };
-
 
 }  // namespace
 

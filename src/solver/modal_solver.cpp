@@ -62,6 +62,7 @@
 #include <carbody/core/error.hpp>
 #include <carbody/core/process_memory.hpp>
 #include <carbody/core/sparse_product.hpp>
+#include <carbody/core/timing.hpp>
 #include <carbody/solver/block_krylov_schur.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/modal_solver.hpp>
@@ -73,7 +74,6 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -96,7 +96,6 @@ const char* to_string(ModalStatus status) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Index = Eigen::Index;
 using MassProduct = Spectra::SparseSymMatProd<double, Eigen::Lower>;
 
@@ -134,10 +133,6 @@ Index verification_block_width(Index n) {
   constexpr double kWorkMatrixBytes = 4e8;
   const Index width = static_cast<Index>(kWorkMatrixBytes / (8.0 * std::max<Index>(n, 1)));
   return std::clamp<Index>(width, 8, kResidualBlock);
-}
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 double frequency_hz(double omega2) { return std::sqrt(std::max(omega2, 0.0)) / (2.0 * kPi); }

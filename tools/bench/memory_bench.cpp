@@ -14,9 +14,9 @@
 /// A measuring tool, not a test: its figures depend on the machine and on its load.
 #include <carbody/core/dense_blas.hpp>
 #include <carbody/core/huge_pages.hpp>
+#include <carbody/core/timing.hpp>
 
 #include <Eigen/Dense>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -24,11 +24,8 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using carbody::Clock;
+using carbody::seconds_since;
 
 /// memset through a volatile pointer: the compiler may not drop or merge the writes.
 void* (*const volatile fill_bytes)(void*, int, std::size_t) = std::memset;

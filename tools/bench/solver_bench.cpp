@@ -11,7 +11,7 @@
 /// is analysed and factorised once more by CHOLMOD supernodal LLᵀ (METIS) and the wall time
 /// reported (`ref_analyse_s`, `ref_factorize_s`); peak RSS is read (getrusage) before that step.
 /// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR] [--prims]
-///        [--block P]
+///        [--block P] [--tolerance T] [--basis-gb G] [--no-ref]
 ///   --block P: ModalOptions::block_size (0 = Spectra's single-vector Lanczos).
 ///   --tolerance T: ModalOptions::tolerance (Krylov convergence, relative to θ).
 ///   --basis-gb G: ModalOptions::max_basis_gb (the block Krylov basis cap).
@@ -26,6 +26,7 @@
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/huge_pages.hpp>
 #include <carbody/core/process_memory.hpp>
+#include <carbody/core/timing.hpp>
 #include <carbody/io/modal_output.hpp>
 #include <carbody/io/vtk_writer.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
@@ -35,7 +36,6 @@
 #include <carbody/solver/modal_solver.hpp>
 #include <carbody/solver/sturm_count.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -47,14 +47,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 int usage() {
-  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P] [--tolerance T] [--basis-gb G] [--out DIR] [--prims] [--no-ref]\n";
+  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P]"
+               " [--tolerance T] [--basis-gb G] [--out DIR] [--prims] [--no-ref]\n";
   return 2;
 }
 
@@ -221,13 +216,15 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"model\":\"%s\",\"single\":%s,\"nodes\":%d,\"dofs\":%d,\"nnz_K\":%ld,\"modes\":%d,"
         "\"sturm\":%d,\"status\":\"%s\",\"max_residual\":%.3g,\"read_s\":%.3f,\"dofs_s\":%.3f,"
-        "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,\"verification_s\":%.3f,"
+        "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,"
+        "\"verification_s\":%.3f,"
         "\"block\":%d,\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
         "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,\"ref_measured\":%s,"
         "\"slices\":[%s],\"message\":\"%s\"}\n",
         path.c_str(), single ? "true" : "false", model.mesh.n_nodes(),
         static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
-        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm, timings.verification, options.block_size, solve_s,
+        read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm,
+        timings.verification, options.block_size, solve_s,
         post_s, output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, reference_run ? "true" : "false",
         slices.str().c_str(),
         message.c_str());

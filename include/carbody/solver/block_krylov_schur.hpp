@@ -41,12 +41,12 @@
 #include <carbody/core/dense_blas.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/sparse_product.hpp>
+#include <carbody/core/timing.hpp>
 #include <carbody/core/types.hpp>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -100,15 +100,12 @@ struct BlockKrylovSchurResult {
 namespace block_krylov_detail {
 
 using Index = Eigen::Index;
-using Clock = std::chrono::steady_clock;
+using carbody::Clock;
+using carbody::seconds_since;
 
 /// Rows per chunk of the in-place basis updates V ← V Y (restart, Ritz vectors): the chunk buffer
 /// is kRowChunk × m (≤ 40 MB for m ≤ 160), each chunk one BLAS product.
 constexpr Index kRowChunk = 32768;
-
-inline double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // M X products: carbody::symmetric_lower_product (core/sparse_product.hpp), chunked and threaded;
 // the tall-skinny dense products through BLAS (core/dense_blas.hpp), threaded by OpenBLAS.
