@@ -18,3 +18,9 @@ add_test(NAME validation_calculix_cross_check
 add_test(NAME validation_nastran_peer_decks
          COMMAND ${CARBODY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/peer_decks/run.py --carbody $<TARGET_FILE:carbody>)
 set_tests_properties(validation_calculix_cross_check validation_nastran_peer_decks PROPERTIES LABELS validation)
+
+# The S4 -> S8R deck rewriter of the CalculiX comparison (quadratic_shells.py): a unit test
+# without ccx, so it runs with the unit tests.
+add_test(NAME calculix_quadratic_shells
+         COMMAND ${CARBODY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/calculix/test_quadratic_shells.py)
+set_tests_properties(calculix_quadratic_shells PROPERTIES LABELS unit)

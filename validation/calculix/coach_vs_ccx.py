@@ -15,6 +15,10 @@ Steps (every command is echoed to stderr):
          N = sturm_count of DIR/carbody/summary.json: every mode of the deck below F, rigid included
   4. carbody export ... --modes N      (the same deck, *FREQUENCY N)
   5. ccx -i deck (in DIR, timed)       -> DIR/deck.dat, eigenvalue table parsed as in run.sh
+--ccx-element S8R (shells-only decks, e.g. --model box): step 5 runs ccx on the deck rewritten by
+quadratic_shells.py as S8R/S6 on the same element layout (one mid-side node per edge), CalculiX's
+accurate shell: its S4 expands into one C3D8I brick through the thickness, too stiff in bending at
+car-body h / t; carbody still solves the S4 deck.
 Both timed runs go through `/usr/bin/time -v` (wall clock, peak RSS) with the same thread count:
 OMP_NUM_THREADS and OPENBLAS_NUM_THREADS for both; for ccx also CCX_NPROC_STIFFNESS,
 CCX_NPROC_EQUATION_SOLVER, CCX_NPROC_RESULTS and NUMBER_OF_CPUS (the thread variables the
@@ -27,7 +31,7 @@ difference = (f_carbody - f_ccx) / f_ccx. Prints a Markdown table; exit 1 when a
 differs by more than --tolerance (default 1 %).
 
 usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--model coach|box] [--carbody build/carbody]
-       [--fmax 25] [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended]
+       [--fmax 25] [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended] [--ccx-element S4|S8R]
 """
 import argparse
 import json
@@ -93,6 +97,8 @@ def main():
     parser.add_argument("--tolerance", type=float, default=0.01, help="relative, flexible modes (default 0.01)")
     parser.add_argument("--suspended", action="store_true",
                         help="the coach on its secondary suspension (coach_suspended.yaml: springs to ground, no rigid modes)")
+    parser.add_argument("--ccx-element", choices=["S4", "S8R"], default="S4",
+                        help="CalculiX's shell: the deck's S4 (default), or S8R on the same layout (quadratic_shells.py)")
     args = parser.parse_args()
 
     work = os.path.abspath(args.work or tempfile.mkdtemp(prefix=f"coach_vs_ccx_{args.size:g}_"))
@@ -127,13 +133,17 @@ def main():
     summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
     n_modes = int(summary["sturm_count"])
     run(export + ["--modes", str(n_modes)])
-    ccx_run = run(["ccx", "-i", "deck"], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
+    ccx_job = "deck"
+    if args.ccx_element == "S8R":
+        ccx_job = "deck_s8r"
+        run([sys.executable, os.path.join(HERE, "quadratic_shells.py"), deck, os.path.join(work, ccx_job + ".inp")])
+    ccx_run = run(["ccx", "-i", ccx_job], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
     open(os.path.join(work, "ccx.log"), "w").write(ccx_run.stdout + ccx_run.stderr)
     ccx_threads = sorted({l.strip() for l in ccx_run.stdout.splitlines() if "cpu(s)" in l})
     load_after = os.getloadavg()
 
     f_carbody = summary["frequencies_hz"]
-    f_ccx = ccx_frequencies(os.path.join(work, "deck.dat"))
+    f_ccx = ccx_frequencies(os.path.join(work, ccx_job + ".dat"))
     n_rigid = int(summary["rigid_modes"]["expected"])
     carbody_wall, carbody_rss = time_report(os.path.join(work, "carbody.time"))
     ccx_wall, ccx_rss = time_report(os.path.join(work, "ccx.time"))
@@ -141,9 +151,15 @@ def main():
     version = next((l.strip() for l in version.splitlines() if "ersion" in l), "ccx")
 
     title = f"ICF coach ({model})" if args.model == "coach" else "shell box 24 x 3 x 3 m, 5 mm"
-    print(f"## {title} h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
+    if args.ccx_element == "S8R":
+        print(f"## {title} h = {args.size:g} m: carbody (S4 deck) vs CalculiX S8R on the same element layout\n")
+    else:
+        print(f"## {title} h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
     print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; "
           f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
+    if args.ccx_element == "S8R":
+        print(f"- CalculiX deck: {os.path.join(work, ccx_job + '.inp')}, the deck's shells as S8R/S6 "
+              f"(quadratic_shells.py: a mid-side node on every edge; ccx expands S8R into C3D20R)")
     print(f"- CalculiX: {version}; threads {threads} for both codes (ccx: {'; '.join(ccx_threads)})")
     print(f"- machine load (1/5/15 min) before {load_before[0]:.2f}/{load_before[1]:.2f}/{load_before[2]:.2f}, "
           f"after {load_after[0]:.2f}/{load_after[1]:.2f}/{load_after[2]:.2f} on {os.cpu_count()} cores")

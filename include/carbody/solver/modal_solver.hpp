@@ -43,6 +43,11 @@ struct ModalOptions {
   double fmax_hz = 25.0;      ///< band upper limit [Hz]
   int max_modes = 300;        ///< safety cap on the number of modes
   /// Shift σ = −(2π shift_fraction fmax)² [rad²/s²] for the shift-invert factorisation.
+  /// Measured on the 204k-DOF coach (59 modes ≤ 25 Hz, block Krylov–Schur, solver_bench with
+  /// `analysis: shift_fraction` in the model file): 0.1 → 42 block solves, 9.8 s Krylov; 0.3 → 44,
+  /// 10.3 s; 0.6 → 48, 11.5 s; 1.0 → 57, 13.6 s; 0.05 and 0.03 → 42 as 0.1, with a higher residual
+  /// floor (max ‖Kφ − ω²Mφ‖/‖Kφ‖ 6e-8 and 1.5e-7 against 1.5e-8: K − σM nearer singular)
+  /// (validation/BENCHMARKS.md, session 6).
   double shift_fraction = 0.1;
   double tolerance = 1e-10;   ///< Krylov convergence: ‖Cx − θx‖_M ≤ tolerance·|θ| per Ritz pair
   int max_iterations = 1000;  ///< restarts per Lanczos run
