@@ -95,10 +95,25 @@ std::vector<Index> entry_balanced_ranges(const SparseMatrix& lower, int parts) {
 
 }  // namespace
 
-void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const Eigen::MatrixXd>& X,
-                             Eigen::Ref<Eigen::MatrixXd> Y, int max_threads) {
-  CARBODY_REQUIRE(lower.rows() == lower.cols() && X.rows() == lower.rows() &&
-                      Y.rows() == X.rows() && Y.cols() == X.cols(),
+SymmetricLowerProduct::SymmetricLowerProduct(const SparseMatrix& lower, int max_threads)
+    : m_lower(lower) {
+  CARBODY_REQUIRE(lower.rows() == lower.cols(), "SymmetricLowerProduct: A is "
+                                                    << lower.rows() << "x" << lower.cols());
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (max_threads > 0) threads = std::min(threads, max_threads);
+  m_bounds = entry_balanced_ranges(lower, threads);
+  m_partial.resize(m_bounds.size() - 1);
+}
+
+void SymmetricLowerProduct::release() {
+  std::vector<double>().swap(m_x_rows);
+  for (std::vector<double>& buffer : m_partial) std::vector<double>().swap(buffer);
+}
+
+void SymmetricLowerProduct::apply(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                  Eigen::Ref<Eigen::MatrixXd> Y) {
+  const SparseMatrix& lower = m_lower;
+  CARBODY_REQUIRE(X.rows() == lower.rows() && Y.rows() == X.rows() && Y.cols() == X.cols(),
                   "symmetric_lower_product: A is " << lower.rows() << "x" << lower.cols() << ", X "
                                                    << X.rows() << "x" << X.cols() << ", Y "
                                                    << Y.rows() << "x" << Y.cols());
@@ -109,30 +124,38 @@ void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const E
     Y.col(0).noalias() = lower.selfadjointView<Eigen::Lower>() * X.col(0);
     return;
   }
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (max_threads > 0) threads = std::min(threads, max_threads);
   // Thread t multiplies the columns [c_t, c_{t+1}) of the lower triangle into its own buffer of
   // the rows [c_t, n) (the entries of column j update rows ≥ j only); the buffers are summed
   // afterwards, row ranges in parallel. A is streamed once per pass of ≤ kMaxChunk columns.
-  const std::vector<Index> bounds = entry_balanced_ranges(lower, threads);
+  const std::vector<Index>& bounds = m_bounds;
   const int T = static_cast<int>(bounds.size()) - 1;
-  RowMajorMatrix x_rows;
-  std::vector<RowMajorMatrix> partial(static_cast<std::size_t>(T));
+  auto grow = [](std::vector<double>& buffer, Index size) {
+    if (static_cast<Index>(buffer.size()) < size) {
+      std::vector<double>().swap(buffer);  // no copy of the old contents
+      buffer.resize(static_cast<std::size_t>(size));
+    }
+  };
   for (Index first = 0; first < cols; first += kMaxChunk) {
     const Index w = std::min(kMaxChunk, cols - first);
     const Index width = padded_width(w);
-    x_rows.resize(n, width);
+    grow(m_x_rows, n * width);
+    for (int t = 0; t < T; ++t)
+      grow(m_partial[static_cast<std::size_t>(t)], (n - bounds[static_cast<std::size_t>(t)]) * width);
+    Eigen::Map<RowMajorMatrix> x_rows(m_x_rows.data(), n, width);
     run_on_threads(T, [&](int t) {
       const Index begin = n * t / T, rows = n * (t + 1) / T - begin;
       x_rows.block(begin, 0, rows, w) = X.block(begin, first, rows, w);
       if (width > w) x_rows.block(begin, w, rows, width - w).setZero();
     });
-    run_on_threads(T, [&](int t) {
+    auto partial = [&](int t) {
       const Index c0 = bounds[static_cast<std::size_t>(t)];
-      RowMajorMatrix& y = partial[static_cast<std::size_t>(t)];
-      y.setZero(n - c0, width);
-      lower_product_range(lower, width, c0, bounds[static_cast<std::size_t>(t) + 1],
-                          x_rows.data(), y.data());
+      return Eigen::Map<RowMajorMatrix>(m_partial[static_cast<std::size_t>(t)].data(), n - c0, width);
+    };
+    run_on_threads(T, [&](int t) {
+      auto y = partial(t);
+      y.setZero();
+      lower_product_range(lower, width, bounds[static_cast<std::size_t>(t)],
+                          bounds[static_cast<std::size_t>(t) + 1], x_rows.data(), y.data());
     });
     run_on_threads(T, [&](int t) {
       // Rows [begin, begin + rows) of the sum: buffer s holds rows ≥ c_s.
@@ -141,7 +164,7 @@ void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const E
         const Index c0 = bounds[static_cast<std::size_t>(s)];
         const Index from = std::max(begin, c0);
         if (from >= end) continue;
-        const auto part = partial[static_cast<std::size_t>(s)].block(from - c0, 0, end - from, w);
+        const auto part = partial(s).block(from - c0, 0, end - from, w);
         if (s == 0)  // c_0 = 0: buffer 0 holds every row
           Y.block(from, first, end - from, w) = part;
         else
@@ -149,6 +172,16 @@ void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const E
       }
     });
   }
+}
+
+void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const Eigen::MatrixXd>& X,
+                             Eigen::Ref<Eigen::MatrixXd> Y, int max_threads) {
+  if (X.cols() == 1 && lower.rows() == lower.cols() && X.rows() == lower.rows() &&
+      Y.rows() == X.rows() && Y.cols() == 1) {
+    Y.col(0).noalias() = lower.selfadjointView<Eigen::Lower>() * X.col(0);  // no thread ranges
+    return;
+  }
+  SymmetricLowerProduct(lower, max_threads).apply(X, Y);
 }
 
 Eigen::MatrixXd symmetric_lower_product(const SparseMatrix& lower,

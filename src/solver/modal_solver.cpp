@@ -445,11 +445,15 @@ Eigen::VectorXd relative_residuals(const SparseMatrix& K, const SparseMatrix& M,
   const Index n_modes = omega2.size();
   Eigen::VectorXd relative(n_modes);
   if (gram_error) *gram_error = 0.0;
+  SymmetricLowerProduct K_product(K), M_product(M);
+  Eigen::MatrixXd K_block, M_block;
   for (Index first = 0; first < n_modes; first += kResidualBlock) {
     const Index width = std::min(kResidualBlock, n_modes - first);
     const auto block = modes.middleCols(first, width);
-    const Eigen::MatrixXd K_block = symmetric_lower_product(K, block);
-    const Eigen::MatrixXd M_block = symmetric_lower_product(M, block);
+    K_block.resize(block.rows(), width);
+    M_block.resize(block.rows(), width);
+    K_product.apply(block, K_block);
+    M_product.apply(block, M_block);
     for (Index j = 0; j < width; ++j) {
       const double value = omega2[first + j];
       const double residual = (K_block.col(j) - value * M_block.col(j)).norm();
@@ -496,12 +500,13 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
   const Index count = omega2.size();
   Eigen::VectorXd rho(count);
   Eigen::MatrixXd mass_block, residual_block, R;
+  SymmetricLowerProduct M_product(M);
   const Index block_width = verification_block_width(M.rows());
   for (Index first = 0; first < count; first += block_width) {
     const Index width = std::min(block_width, count - first);
     const auto block = modes.middleCols(first, width);
     mass_block.resize(block.rows(), width);
-    symmetric_lower_product(M, block, mass_block);
+    M_product.apply(block, mass_block);
     const Eigen::VectorXd mass_norm2 = block.cwiseProduct(mass_block).colwise().sum().transpose();
     R.resize(block.rows(), width);
     inverse.solve_into(mass_block, R);  // C φ
@@ -511,7 +516,7 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
       R.col(j) -= theta[j] * block.col(j);
     }
     residual_block.resize(block.rows(), width);
-    symmetric_lower_product(M, R, residual_block);
+    M_product.apply(R, residual_block);
     for (Index j = 0; j < width; ++j) {
       const double r2 = std::max(R.col(j).dot(residual_block.col(j)), 0.0);
       const double scale = std::abs(theta[j]) * std::sqrt(std::max(mass_norm2[j], 0.0));
@@ -540,16 +545,17 @@ EigenPairs verified_pairs(const Inverse& inverse, double sigma, const SparseMatr
   const Index count = pairs.size();
   std::vector<Index> keep;
   Eigen::MatrixXd mass_block;
+  SymmetricLowerProduct M_product(M);
   const Index block_width = verification_block_width(M.rows());
   for (Index first = 0; first < count; first += block_width) {
     const Index width = std::min(block_width, count - first);
     auto block = pairs.modes.middleCols(first, width);
     mass_block.resize(block.rows(), width);
     for (int pass = 0; pass < 2 && locked.size() > 0; ++pass) {
-      symmetric_lower_product(M, block, mass_block);
+      M_product.apply(block, mass_block);
       subtract_product(block, locked.modes, gemm_tn(locked.modes, mass_block));
     }
-    symmetric_lower_product(M, block, mass_block);
+    M_product.apply(block, mass_block);
     for (Index j = 0; j < width; ++j) {
       const double modal_mass = block.col(j).dot(mass_block.col(j));
       if (!(modal_mass > 0.25)) continue;  // duplicate of a locked mode (or M-indefinite)

@@ -18,10 +18,37 @@
 
 #include <Eigen/Dense>
 
+#include <vector>
+
 namespace carbody {
 
+/// Y = A X repeated with one matrix (an eigensolver's M): the thread ranges of A are computed
+/// once, and the row-major copy of X and the per-thread buffers are kept between products,
+/// grown only when a wider pass needs more. A fresh buffer costs page faults and zeroing on first
+/// touch (0.6–1 GB/s on this virtual machine, tools/bench/memory_bench) on ~2.5 n × w doubles per
+/// product: measured at 615k DOF (the coach, 92 products of 8 columns in one eigensolve) 6.75 s
+/// with fresh buffers per product (validation/BENCHMARKS.md, session 6).
+/// Keeps a reference to `lower`, which must outlive it. Not thread-safe: one object per thread.
+class SymmetricLowerProduct {
+ public:
+  explicit SymmetricLowerProduct(const SparseMatrix& lower, int max_threads = 0);
+
+  /// Y = A X; Y must have the shape of X and must not alias it.
+  void apply(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y);
+
+  /// Frees the kept buffers (the next apply() allocates them again).
+  void release();
+
+ private:
+  const SparseMatrix& m_lower;
+  std::vector<Eigen::Index> m_bounds;  ///< entry-balanced column ranges, one per thread
+  std::vector<double> m_x_rows;        ///< row-major copy of a pass of X (n × width)
+  std::vector<std::vector<double>> m_partial;  ///< thread t: rows [c_t, n) × width
+};
+
 /// Y = A X with A given by its lower triangle (entries above the diagonal are ignored).
-/// Y must have the shape of X and must not alias it.
+/// Y must have the shape of X and must not alias it. One product: SymmetricLowerProduct keeps its
+/// buffers for repeated ones.
 void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const Eigen::MatrixXd>& X,
                              Eigen::Ref<Eigen::MatrixXd> Y, int max_threads = 0);
 

@@ -107,7 +107,8 @@ using carbody::seconds_since;
 /// is kRowChunk × m (≤ 40 MB for m ≤ 160), each chunk one BLAS product.
 constexpr Index kRowChunk = 32768;
 
-// M X products: carbody::symmetric_lower_product (core/sparse_product.hpp), chunked and threaded;
+// M X products: carbody::SymmetricLowerProduct (core/sparse_product.hpp), chunked and threaded,
+// its buffers kept for the whole run;
 // the tall-skinny dense products through BLAS (core/dense_blas.hpp), threaded by OpenBLAS.
 
 /// Uniform [−½, ½] entries from `generator`.
@@ -122,7 +123,7 @@ class Run {
  public:
   Run(const SparseMatrix& M, const Eigen::Ref<const Eigen::MatrixXd>& deflated,
       const BlockKrylovSchurOptions& options)
-      : m_M(M),
+      : m_M_product(M),
         m_D(deflated),
         m_options(options),
         m_n(M.rows()),
@@ -143,7 +144,7 @@ class Run {
   bool start(const Operator& inverse, BlockKrylovSchurResult& result) {
     auto W = m_V.leftCols(m_p);
     fill_random(W, m_generator);
-    symmetric_lower_product(m_M, W, m_MU);
+    m_M_product.apply(W, m_MU);
     auto clock = Clock::now();
     inverse.solve_into(m_MU, W);
     result.solve_seconds += seconds_since(clock);
@@ -201,7 +202,7 @@ class Run {
     constexpr double kReorthogonalise = 0.7071067811865476;  // η = 1/√2
     for (int pass = 0; pass < 3; ++pass) {
       const Eigen::VectorXd before = W.colwise().norm().transpose();
-      symmetric_lower_product(m_M, W, MW);
+      m_M_product.apply(W, MW);
       if (m_D.cols() > 0) {
         const Eigen::MatrixXd c_deflated = gemm_tn(m_D, MW);
         subtract_product(W, m_D, c_deflated);
@@ -212,7 +213,7 @@ class Run {
       const Eigen::VectorXd after = W.colwise().norm().transpose();
       if ((after.array() >= kReorthogonalise * before.array()).all()) break;
     }
-    symmetric_lower_product(m_M, W, MW);
+    m_M_product.apply(W, MW);
     // H columns of the block: coefficients against [V_m U]; the diagonal block symmetrised.
     m_H.block(0, m, m + m_p, m_p) = coefficients;
     m_H.block(m, 0, m_p, m + m_p) = coefficients.transpose();
@@ -307,7 +308,7 @@ class Run {
   void orthogonalise(Eigen::Ref<Eigen::MatrixXd> W, Eigen::MatrixXd& MW, Index basis,
                      Eigen::MatrixXd* coefficients, Eigen::VectorXd& reference) {
     reference = W.colwise().norm().transpose();
-    symmetric_lower_product(m_M, W, MW);
+    m_M_product.apply(W, MW);
     int passes = 2;
     for (int pass = 0; pass < passes; ++pass) {
       // D once: its columns are (near) eigenvectors of C and the basis is M-orthogonal to them,
@@ -322,7 +323,7 @@ class Run {
         subtract_product(W, m_V.leftCols(basis), c_basis);
         if (coefficients) *coefficients += c_basis;
       }
-      symmetric_lower_product(m_M, W, MW);
+      m_M_product.apply(W, MW);
       if (pass == 0) {
         const Eigen::VectorXd remaining = W.colwise().norm().transpose();
         if ((remaining.array() < 1e-2 * reference.array()).any()) passes = 3;
@@ -428,7 +429,7 @@ class Run {
     Eigen::MatrixXd random(m_n, 1);
     fill_random(random, m_generator);
     Eigen::MatrixXd mw(m_n, 1);
-    symmetric_lower_product(m_M, random, mw);
+    m_M_product.apply(random, mw);
     Eigen::MatrixXd w = inverse.solve(mw);
     Eigen::VectorXd reference(1);
     m_project_twice = true;
@@ -443,7 +444,7 @@ class Run {
     return true;
   }
 
-  const SparseMatrix& m_M;
+  SymmetricLowerProduct m_M_product;  ///< M X with buffers kept between the steps
   const Eigen::Ref<const Eigen::MatrixXd>& m_D;  ///< deflated vectors (caller's storage)
   const BlockKrylovSchurOptions& m_options;
   Index m_n, m_p;

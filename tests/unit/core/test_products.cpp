@@ -48,6 +48,38 @@ TEST(SymmetricLowerProduct, MatchesEigenAndIgnoresTheUpperTriangle) {
   }
 }
 
+// One product object reused, as the eigensolver does: widths growing and shrinking between calls
+// (kept buffers wider than the pass, with the previous pass's contents), column blocks of a wider
+// matrix as X and Y, and again after release().
+TEST(SymmetricLowerProduct, KeptBuffersGiveTheSameProductForEveryWidthInTurn) {
+  const int n = 257;
+  std::mt19937 generator(11u);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int j = 0; j < n; ++j)
+    for (int i = j; i < std::min(n, j + 13); i += (i % 3) + 1) entries.emplace_back(i, j, value(generator));
+  SparseMatrix lower(n, n);
+  lower.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::MatrixXd wide = Eigen::MatrixXd::Random(n, 50);
+  Eigen::MatrixXd out = Eigen::MatrixXd::Constant(n, 50, 7.0);
+  for (int threads : {1, 2}) {
+    SymmetricLowerProduct product(lower, threads);
+    int call = 0;
+    for (int columns : {8, 2, 16, 13, 40, 1, 8, 3}) {
+      if (++call == 6) product.release();
+      const int first = call % 5;
+      const auto X = wide.middleCols(first, columns);
+      const Eigen::MatrixXd reference = lower.selfadjointView<Eigen::Lower>() * X;
+      out.setConstant(7.0);
+      product.apply(X, out.middleCols(first + 1, columns));
+      EXPECT_LT((out.middleCols(first + 1, columns) - reference).norm(), 1e-13 * reference.norm())
+          << columns << " columns, call " << call << ", " << threads << " threads";
+      if (first > 0) EXPECT_EQ(out.col(0), Eigen::VectorXd::Constant(n, 7.0));  // untouched
+      EXPECT_EQ(out.col(first + 1 + columns), Eigen::VectorXd::Constant(n, 7.0));
+    }
+  }
+}
+
 TEST(DenseBlas, GemmMatchesEigenForEveryTransposeAndOnBlocks) {
   std::mt19937 generator(7);
   std::uniform_real_distribution<double> value(-1.0, 1.0);
