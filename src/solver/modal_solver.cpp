@@ -500,19 +500,17 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
   const Index count = omega2.size();
   Eigen::VectorXd rho(count);
   Eigen::MatrixXd mass_block, residual_block, R;
-  // The M products' buffers (~2.5 n × 16 doubles, 1.2 GB at 3.68M DOF) are released before each
-  // block solve, not kept through it: next to the factor this check sets the run's peak RSS. The
-  // product after a solve and the one before the next solve share them.
-  SymmetricLowerProduct M_product(M);
+  // M products with transient buffers: kept ones (~2.5 n × 16 doubles) would stay resident through
+  // the block solves, next to the factor, where this check sets the run's peak RSS (1.2 GB more
+  // at 3.68M DOF, against 20 GB).
   const Index block_width = verification_block_width(M.rows());
   for (Index first = 0; first < count; first += block_width) {
     const Index width = std::min(block_width, count - first);
     const auto block = modes.middleCols(first, width);
     mass_block.resize(block.rows(), width);
-    M_product.apply(block, mass_block);
+    symmetric_lower_product(M, block, mass_block);
     const Eigen::VectorXd mass_norm2 = block.cwiseProduct(mass_block).colwise().sum().transpose();
     R.resize(block.rows(), width);
-    M_product.release();
     inverse.solve_into(mass_block, R);  // C φ
     Eigen::VectorXd theta(width);
     for (Index j = 0; j < width; ++j) {
@@ -520,7 +518,7 @@ Eigen::VectorXd shift_invert_residuals_with(const Inverse& inverse, const Sparse
       R.col(j) -= theta[j] * block.col(j);
     }
     residual_block.resize(block.rows(), width);
-    M_product.apply(R, residual_block);
+    symmetric_lower_product(M, R, residual_block);
     for (Index j = 0; j < width; ++j) {
       const double r2 = std::max(R.col(j).dot(residual_block.col(j)), 0.0);
       const double scale = std::abs(theta[j]) * std::sqrt(std::max(mass_norm2[j], 0.0));
