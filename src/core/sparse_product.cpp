@@ -96,13 +96,9 @@ std::vector<Index> entry_balanced_ranges(const SparseMatrix& lower, int parts) {
 }  // namespace
 
 SymmetricLowerProduct::SymmetricLowerProduct(const SparseMatrix& lower, int max_threads)
-    : m_lower(lower) {
+    : m_lower(lower), m_max_threads(max_threads) {
   CARBODY_REQUIRE(lower.rows() == lower.cols(), "SymmetricLowerProduct: A is "
                                                     << lower.rows() << "x" << lower.cols());
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (max_threads > 0) threads = std::min(threads, max_threads);
-  m_bounds = entry_balanced_ranges(lower, threads);
-  m_partial.resize(m_bounds.size() - 1);
 }
 
 void SymmetricLowerProduct::release() {
@@ -127,6 +123,12 @@ void SymmetricLowerProduct::apply(const Eigen::Ref<const Eigen::MatrixXd>& X,
   // Thread t multiplies the columns [c_t, c_{t+1}) of the lower triangle into its own buffer of
   // the rows [c_t, n) (the entries of column j update rows ≥ j only); the buffers are summed
   // afterwards, row ranges in parallel. A is streamed once per pass of ≤ kMaxChunk columns.
+  if (m_bounds.empty()) {  // first product of several columns: the thread ranges, once
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (m_max_threads > 0) threads = std::min(threads, m_max_threads);
+    m_bounds = entry_balanced_ranges(lower, threads);
+    m_partial.resize(m_bounds.size() - 1);
+  }
   const std::vector<Index>& bounds = m_bounds;
   const int T = static_cast<int>(bounds.size()) - 1;
   auto grow = [](std::vector<double>& buffer, Index size) {
@@ -176,11 +178,6 @@ void SymmetricLowerProduct::apply(const Eigen::Ref<const Eigen::MatrixXd>& X,
 
 void symmetric_lower_product(const SparseMatrix& lower, const Eigen::Ref<const Eigen::MatrixXd>& X,
                              Eigen::Ref<Eigen::MatrixXd> Y, int max_threads) {
-  if (X.cols() == 1 && lower.rows() == lower.cols() && X.rows() == lower.rows() &&
-      Y.rows() == X.rows() && Y.cols() == 1) {
-    Y.col(0).noalias() = lower.selfadjointView<Eigen::Lower>() * X.col(0);  // no thread ranges
-    return;
-  }
   SymmetricLowerProduct(lower, max_threads).apply(X, Y);
 }
 

@@ -1,6 +1,7 @@
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/process_memory.hpp>
+#include <carbody/core/timing.hpp>
 #include <carbody/io/bdf_reader.hpp>
 #include <carbody/io/gmsh_reader.hpp>
 #include <carbody/io/inp_reader.hpp>
@@ -11,7 +12,6 @@
 #include <carbody/quality/quality_output.hpp>
 
 #include <cctype>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 
@@ -22,14 +22,13 @@ namespace {
 class Stopwatch {
 public:
   double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - m_last).count();
-    m_last = now;
+    const double seconds = seconds_since(m_last);
+    m_last = Clock::now();
     return seconds;
   }
 
 private:
-  std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+  Clock::time_point m_last = Clock::now();
 };
 
 }  // namespace

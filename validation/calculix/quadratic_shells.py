@@ -18,6 +18,7 @@ unchanged (the new nodes belong to no set but NALL, the set of *NODE, if the dec
 
 usage: validation/calculix/quadratic_shells.py IN.inp OUT.inp
 """
+import re
 import sys
 
 LINEAR_TO_QUADRATIC = {"S4": ("S8R", 4), "S3": ("S6", 3)}
@@ -76,8 +77,8 @@ def convert(lines):
                 element_type = keyword_options(stripped).get("TYPE", "").upper()
                 if element_type in LINEAR_TO_QUADRATIC:
                     quadratic, element_corners = LINEAR_TO_QUADRATIC[element_type]
-                    line = line.replace(f"TYPE={element_type}", f"TYPE={quadratic}").replace(
-                        f"type={element_type.lower()}", f"TYPE={quadratic}")
+                    line = re.sub(rf"(TYPE\s*=\s*){element_type}\b", rf"\g<1>{quadratic}", line,
+                                  flags=re.IGNORECASE)
                 elif element_type in UNCHANGED_TYPES:
                     element_corners = 0
                 else:

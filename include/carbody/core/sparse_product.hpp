@@ -23,7 +23,7 @@
 namespace carbody {
 
 /// Y = A X repeated with one matrix (an eigensolver's M): the thread ranges of A are computed
-/// once, and the row-major copy of X and the per-thread buffers are kept between products,
+/// once (at the first product of several columns), and the row-major copy of X and the per-thread buffers are kept between products,
 /// grown only when a wider pass needs more. A fresh buffer costs page faults and zeroing on first
 /// touch (0.6–1 GB/s on this virtual machine, tools/bench/memory_bench) on ~2.5 n × w doubles per
 /// product: at 615k DOF (the coach, 92 products of 8 columns in one eigensolve) the products took
@@ -43,7 +43,8 @@ class SymmetricLowerProduct {
 
  private:
   const SparseMatrix& m_lower;
-  std::vector<Eigen::Index> m_bounds;  ///< entry-balanced column ranges, one per thread
+  int m_max_threads;
+  std::vector<Eigen::Index> m_bounds;  ///< entry-balanced column ranges, one per thread (lazily)
   std::vector<double> m_x_rows;        ///< row-major copy of a pass of X (n × width)
   std::vector<std::vector<double>> m_partial;  ///< thread t: rows [c_t, n) × width
 };

@@ -74,7 +74,9 @@ TEST(SymmetricLowerProduct, KeptBuffersGiveTheSameProductForEveryWidthInTurn) {
       product.apply(X, out.middleCols(first + 1, columns));
       EXPECT_LT((out.middleCols(first + 1, columns) - reference).norm(), 1e-13 * reference.norm())
           << columns << " columns, call " << call << ", " << threads << " threads";
-      if (first > 0) EXPECT_EQ(out.col(0), Eigen::VectorXd::Constant(n, 7.0));  // untouched
+      if (first > 0) {
+        EXPECT_EQ(out.col(0), Eigen::VectorXd::Constant(n, 7.0));  // untouched
+      }
       EXPECT_EQ(out.col(first + 1 + columns), Eigen::VectorXd::Constant(n, 7.0));
     }
   }
