@@ -116,6 +116,14 @@ TEST(Coach, FreeFreeHasExactlySixRigidModesAndTheSturmCertificate) {
     EXPECT_LT(frequency_hz(o.modal.omega2(i)), 1e-3 * c.parameters.fmax_hz) << "mode " << i + 1;
   EXPECT_GT(frequency_hz(o.modal.omega2(6)),
             1.0);  // the softest mount (2 Hz item) rocks above 1 Hz
+  // Rigid modes 1–6 are the six rigid-body motions (post/rigid_basis.hpp), once each, with their
+  // direction's whole effective mass (rotations about the principal axes, nearly the global ones).
+  const char* names[6] = {"longitudinal", "sway", "bounce", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(o.labels[i].label, std::string("rigid: ") + names[i]) << "mode " << i + 1;
+    const double fraction = o.participation.effective_mass(i, i) / o.participation.reference(i);
+    EXPECT_NEAR(fraction, 1.0, i < 3 ? 1e-6 : 1e-2) << "mode " << i + 1;
+  }
   // Certificate: the modes found below fmax are exactly the Sturm count of K − ω²max M.
   EXPECT_EQ(o.modal.sturm_count, o.modal.n_modes());
   EXPECT_FALSE(o.modal.capped);
