@@ -31,3 +31,10 @@ add_test(NAME validation_mbdyn
          COMMAND ${CARBODY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mbdyn/check_mbdyn.py
                  --carbody $<TARGET_FILE:carbody> --work ${CMAKE_CURRENT_BINARY_DIR}/mbdyn_check)
 set_tests_properties(validation_mbdyn PROPERTIES LABELS validation SKIP_RETURN_CODE 77)
+
+# `carbody compare` on the DVA before/after of the default coach (solve, dva, solve tuned, compare):
+# the bending branches paired by the mass-weighted MAC, and a result against itself = identity.
+add_test(NAME validation_dva_compare
+         COMMAND ${CARBODY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dva_compare/check_dva_compare.py
+                 --carbody $<TARGET_FILE:carbody> --work ${CMAKE_CURRENT_BINARY_DIR}/dva_compare)
+set_tests_properties(validation_dva_compare PROPERTIES LABELS validation)
