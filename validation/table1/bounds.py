@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""What the stiffness parameters of validation/table1/targets.yaml can do for the Table 1 targets,
+"""What the stiffness parameters of meshes/icf_coach/table1_targets.yaml can do for the Table 1 targets,
 linearised at the default coach: from the measured relative sensitivities s_kj = (p_j/f_k) ∂f_k/∂p_j
 (sensitivity.csv and update.csv of `carbody update` with max_iterations: 0, which solves the
 default model once), Δln f_k ≈ Σ_j s_kj Δln p_j, and a

@@ -1,6 +1,8 @@
 # Calibration of the default coach (meshes/icf_coach/coach.yaml) to the seed paper's Table 1.
 # Stiffness parameters only (shell E per panel group, beam section scale): the mass stays the
 # paper's 37,960 kg. Targets: the Table 1 modes that carbody's labeller names.
+# Run: build/carbody update meshes/icf_coach/coach.yaml --targets meshes/icf_coach/table1_targets.yaml --out DIR
+# The closest fit and the sensitivities that bound it: validation/README.md, "Table 1 of the seed paper".
 parameters:
   - {name: side_wall_E, kind: shell_E, target: "side_wall_*", lower: 6.0e10, upper: 2.6e11}
   - {name: roof_E, kind: shell_E, target: roof, lower: 1.0e11, upper: 4.2e11}
