@@ -10,10 +10,10 @@ Runs, in WORK:
 and checks:
   - identity: the mass-weighted MAC of a result with itself is the identity matrix (the modes are
     M-orthonormal: reference exact, tolerance 1e-6) and every mode pairs with itself;
-  - before/after: the same mesh and mass, so the MAC is mass-weighted; the bare body's first
-    vertical bending (the mode `carbody dva` tunes to) pairs on both sides; every "vertical
-    bending" mode of `before` below 25 Hz is paired, and the table of pairs with the frequency
-    shifts is printed (Markdown, for validation/README.md).
+  - before/after: the same mesh and mass, so the MAC is mass-weighted; the first vertical bending
+    of `before` pairs with a mode of `after` labelled vertical bending (a bending branch of the
+    tuned model); the pairs with their frequency shifts, and every bending branch of `after` with
+    its MAC against the body's bending, are printed (Markdown, for validation/README.md).
 Exit 0 pass, 1 fail.
 
   validation/dva_compare/check_dva_compare.py --carbody build/carbody [--work DIR]
@@ -71,37 +71,52 @@ def main():
                 worst = max(worst, abs(float(value) - (1.0 if int(key[1:]) == i else 0.0)))
     self_pairs = read_rows(os.path.join(d["identity"], "compare.csv"))
     all_self = all(p["mode_a"] == p["mode_b"] for p in self_pairs)
-    identity_ok = worst <= 1e-6 and all_self and len(self_pairs) == len(mac)
+    identity_ok = (worst <= 1e-6 and all_self and len(self_pairs) == len(mac) and
+                   identity["mac_weighting"] == "mass")
     ok &= identity_ok
-    print(f"identity: weighting {identity.get('weighting')}, {len(mac)} x {len(mac)} MAC, "
+    print(f"identity: weighting {identity['mac_weighting']}, {len(mac)} x {len(mac)} MAC, "
           f"max |MAC - I| = {worst:.1e} (tolerance 1e-6), every mode paired with itself: {all_self}: "
           f"{'PASS' if identity_ok else 'FAIL'}")
 
     summary = json.load(open(os.path.join(d["compare"], "compare.json")))
     dva = json.load(open(os.path.join(d["dva"], "dva.json")))
     pairs = read_rows(os.path.join(d["compare"], "compare.csv"))
-    print(f"before/after: weighting {summary.get('weighting')}, {len(pairs)} pairs; DVA target: "
+    print(f"before/after: weighting {summary['mac_weighting']}, {len(pairs)} pairs; DVA target: "
           f"{dva.get('target', {})}")
     print("\n| before mode | label | f before [Hz] | after mode | label | f after [Hz] | change [%] "
           "| MAC | flags |")
     print("|---:|---|---:|---:|---|---:|---:|---:|---|")
-    bending_pairs = 0
     for p in pairs:
         flags = ", ".join(k for k in ("swapped", "veering") if p[k] in ("1", "true", "True"))
         print(f"| {p['mode_a']} | {p['label_a']} | {float(p['frequency_a_hz']):.3f} | {p['mode_b']} "
               f"| {p['label_b']} | {float(p['frequency_b_hz']):.3f} "
               f"| {float(p['frequency_change_percent']):+.2f} | {float(p['mac']):.3f} | {flags} |")
-        if "vertical bending" in p["label_a"]:
-            bending_pairs += 1
-    before_modes = read_rows(os.path.join(d["before"], "modes.csv"))
-    labels = [entry["label"] for entry in
-              json.load(open(os.path.join(d["before"], "summary.json")))["labels"]]
-    n_bending = sum(1 for label in labels if "vertical bending" in label)
-    first_bending = any(p["label_a"].startswith("1st vertical bending") for p in pairs)
-    bending_ok = first_bending and bending_pairs >= max(1, n_bending)
+    # The bending branches: the tuned model's modes labelled "vertical bending" (the bending mode
+    # coupled with the items, in and out of phase), with their MAC against the body's own bending.
+    labels_a = [e["label"] for e in json.load(open(os.path.join(d["before"], "summary.json")))["labels"]]
+    after = json.load(open(os.path.join(d["after"], "summary.json")))
+    bending_a = next(i for i, label in enumerate(labels_a) if label == "1st vertical bending")
+    mac_row = next(r for r in read_rows(os.path.join(d["compare"], "mac.csv"))
+                   if int(r["mode_a"]) == bending_a + 1)
+    f_a = float(read_rows(os.path.join(d["before"], "modes.csv"))[bending_a]["frequency_hz"])
+    print(f"\nbending branches: 'after' modes labelled vertical bending, against 'before' mode "
+          f"{bending_a + 1} (1st vertical bending, {f_a:.3f} Hz)\n")
+    print("| after mode | label | f [Hz] | change [%] | MAC |")
+    print("|---:|---|---:|---:|---:|")
+    branches = 0
+    for j, (f, entry) in enumerate(zip(after["frequencies_hz"], after["labels"])):
+        if "vertical bending" not in entry["label"]:
+            continue
+        branches += 1
+        print(f"| {j + 1} | {entry['label']} ({entry['fraction']:.2f}) | {f:.3f} "
+              f"| {100.0 * (f - f_a) / f_a:+.2f} | {float(mac_row['b' + str(j + 1)]):.3f} |")
+    paired = next((p for p in pairs if int(p["mode_a"]) == bending_a + 1), None)
+    bending_ok = (summary["mac_weighting"] == "mass" and paired is not None and
+                  "vertical bending" in paired["label_b"] and branches >= 1)
     ok &= bending_ok
-    print(f"\nvertical bending modes of 'before' paired: {bending_pairs} (labelled: {n_bending}; "
-          f"{len(before_modes)} modes), the 1st vertical bending paired: {first_bending}: "
+    print(f"\nthe 1st vertical bending pairs with 'after' mode "
+          f"{paired['mode_b'] if paired else '-'} (mass-weighted MAC "
+          f"{float(paired['mac']) if paired else float('nan'):.3f}), a bending branch: "
           f"{'PASS' if bending_ok else 'FAIL'}")
     return 0 if ok else 1
 
