@@ -8,8 +8,9 @@ References (independent of MBDyn's own reading of the file):
     sqrt(K_kk)/2pi of the M-orthonormal, K-diagonal basis; with I3 = I4 = 0 the floating frame
     decouples, so MBDyn must find six zero eigenvalues and exactly these);
   clamped: the same reduced model (rigid frame + modal coordinates, mass from I1, I2, I7, I3, I4,
-    I6 of the JSON) with the six DOFs of every interface node constrained to zero, solved here with
-    numpy (null-space projection).
+    I6 of the JSON, the modal damping matrix of group 13) with the six DOFs of every interface node
+    constrained to zero, solved here with numpy (null-space projection; |s| of the damped problem,
+    which MBDyn's |s| is).
 Also fails on any MBDyn warning that a modal matrix is not diagonal.
 
 MBDyn's eigenvalues: alpha (alphar, alphai, beta) and dCoef of <out>_0.m (results output
@@ -38,9 +39,13 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 
 def mbdyn_frequencies(m_file):
     """(number of zero eigenvalues, sorted natural frequencies [Hz] of the oscillating pairs) of an
-    MBDyn eigenanalysis .m file. Each damped mode is a conjugate pair (one counted, Im s > 0); a
-    rigid mode gives s = 0 twice (displacement and velocity); the algebraic equations give
-    beta = 0, i.e. the real value s = 1/dCoef, which is no mode."""
+    MBDyn eigenanalysis .m file. Each damped mode is a conjugate pair (one counted, Im s > 0). A
+    rigid mode has s = 0 twice, but LAPACK's balancing deflates one of each pair before the
+    eigenvalues are written (the .out says "ILO=7 IHI=132": MBDyn 1.7.3 writes 126 of the 132
+    eigenvalues of the free-floating body with 6 rigid DOFs and 60 modes, 6 zeros and 60 pairs), so
+    one zero per rigid mode is expected; the algebraic equations of static nodes and joints give
+    s = 0 as well, or an infinite s (beta = 0 up to round-off), so zeros are counted only in the
+    free-floating case."""
     text = open(m_file).read()
     coef = float(re.search(r"dCoef\s*=\s*([-+0-9.eE]+)\s*;", text).group(1))
     block = re.search(r"alpha\s*=\s*\[(.*?)\];", text, re.S).group(1)
@@ -53,6 +58,8 @@ def mbdyn_frequencies(m_file):
         s = complex(ar * ar - b * b + ai * ai, 2.0 * b * ai) / d
         if abs(s) / (2.0 * math.pi) < 1e-3:
             zeros += 1
+        elif abs(s) * coef > 1e6:
+            continue  # beta ~ 0 up to round-off: an algebraic (constraint) equation, no mode
         elif s.imag > 0.0:
             freqs.append(abs(s) / (2.0 * math.pi))
     return zeros, np.array(sorted(freqs))
@@ -63,7 +70,7 @@ def skew(v):
 
 
 def clamped_reference(body):
-    """Frequencies [Hz] of the reduced model with every interface node fixed (numpy)."""
+    """|s| / 2pi [Hz] of the damped reduced model with every interface node fixed (numpy)."""
     inv = body["invariants"]
     n = body["n_modes"]
     m = inv["I1"]
@@ -84,6 +91,8 @@ def clamped_reference(body):
     M[6:, 6:] = np.array(body["generalized_mass"])
     K = np.zeros_like(M)
     K[6:, 6:] = np.array(body["generalized_stiffness"])
+    C_damp = np.zeros_like(M)
+    C_damp[6:, 6:] = np.array(body["modal_damping"])
     rows = []
     for node in body["nodes"]:
         if node["role"] != "interface":
@@ -100,11 +109,16 @@ def clamped_reference(body):
     _, sv, vt = np.linalg.svd(C)
     rank = int(np.sum(sv > 1e-10 * sv[0]))
     Z = vt[rank:].T
-    Kc, Mc = Z.T @ K @ Z, Z.T @ M @ Z
-    L = np.linalg.cholesky(0.5 * (Mc + Mc.T))
-    A = np.linalg.solve(L, np.linalg.solve(L, Kc).T)
-    w2 = np.linalg.eigvalsh(0.5 * (A + A.T))
-    return np.sqrt(np.clip(w2, 0.0, None)) / (2.0 * math.pi)
+    Kc, Mc, Cc = Z.T @ K @ Z, Z.T @ M @ Z, Z.T @ C_damp @ Z
+    # Damped, as MBDyn solves it (group 13): |s| of the quadratic eigenproblem
+    # (s^2 Mc + s Cc + Kc) z = 0 through its first-order companion form. In the free-floating case
+    # the modal damping is diagonal in the same coordinates as K and M, so |s| = omega exactly; here
+    # the constraints couple the modes and |s| moves from the undamped omega by O(zeta^2).
+    m = Mc.shape[0]
+    A = np.block([[np.zeros((m, m)), np.eye(m)],
+                  [-np.linalg.solve(Mc, Kc), -np.linalg.solve(Mc, Cc)]])
+    s = np.linalg.eigvals(A)
+    return np.array(sorted(abs(v) / (2.0 * math.pi) for v in s if v.imag > 0.0))
 
 
 def run_mbdyn(mbdyn, mbd, out_stem):
@@ -117,16 +131,18 @@ def run_mbdyn(mbdyn, mbd, out_stem):
 
 
 def compare(name, found, reference_hz, rigid, tolerance, table):
-    """MBDyn's oscillating modes against the reference, in order; 2 zero eigenvalues per rigid mode."""
+    """MBDyn's oscillating modes against the reference, in order; one written zero eigenvalue per
+    rigid mode (rigid = None: zeros not checked, the model has algebraic equations)."""
     n_zero, elastic = found
-    ok = n_zero == 2 * rigid and len(elastic) == len(reference_hz)
+    ok = (rigid is None or n_zero == rigid) and len(elastic) == len(reference_hz)
     worst = 0.0
     for k, (a, b) in enumerate(zip(elastic, reference_hz)):
         error = abs(a - b) / b
         worst = max(worst, error)
         table.append(f"| {name} | {k + 1} | {b:.6f} | {a:.6f} | {error:.1e} |")
     ok = ok and worst <= tolerance
-    print(f"{name}: {n_zero} zero eigenvalues (expected {2 * rigid}), {len(elastic)} modes "
+    expected = "not checked" if rigid is None else rigid
+    print(f"{name}: {n_zero} zero eigenvalues (expected {expected}), {len(elastic)} modes "
           f"(expected {len(reference_hz)}), max relative error {worst:.2e} "
           f"(tolerance {tolerance:.0e}): {'PASS' if ok else 'FAIL'}")
     return ok
@@ -141,6 +157,8 @@ def main():
     parser.add_argument("--interface", default="group:pivots,E3")
     parser.add_argument("--work", default="mbdyn_check")
     parser.add_argument("--tolerance", type=float, default=1e-7)
+    parser.add_argument("--cases", default="free-floating,clamped",
+                        help="comma-separated: free-floating (<stem>.mbd), clamped (<stem>_clamped.mbd)")
     args = parser.parse_args()
     if not args.mbdyn:
         print("mbdyn not on the PATH: skipped (validation/README.md, section MBDyn, builds it)")
@@ -157,9 +175,10 @@ def main():
     carbody_hz = np.array(sorted(m["frequency_hz"] for m in body["modes"]))
     ok = True
     table = ["| case | mode | carbody [Hz] | MBDyn [Hz] | relative error |", "|---|---|---|---|---|"]
-    for case, mbd, reference, rigid in [
-            ("free-floating", stem + ".mbd", carbody_hz, 6 if body["floating_frame"] else 0),
-            ("interface clamped", stem + "_clamped.mbd", clamped_reference(body), 0)]:
+    cases = {"free-floating": ("free-floating", stem + ".mbd", carbody_hz,
+                               6 if body["floating_frame"] else 0),
+             "clamped": ("interface clamped", stem + "_clamped.mbd", clamped_reference(body), None)}
+    for case, mbd, reference, rigid in (cases[c] for c in args.cases.split(",")):
         out_stem = os.path.join(work, case.replace(" ", "_").replace("-", "_"))
         log = run_mbdyn(args.mbdyn, os.path.join(reduce_dir, mbd), out_stem)
         for warning in ("not diagonal", "not symmetric"):
