@@ -10,6 +10,13 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(CARBODY_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CARBODY_BUILD_PYTHON "Build the Python module carbody into build/python (pybind11)" ON)
+if(CARBODY_BUILD_PYTHON)
+  # The Python extension links the static carbody libraries into a shared object: their code must
+  # be position independent (Debian's gcc makes PIE code by default, which a shared object cannot
+  # take: references to libstdc++'s data would need copy relocations).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
@@ -186,6 +193,10 @@ if(CARBODY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(validation)
+endif()
+
+if(CARBODY_BUILD_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it adds the bindings' tests
 endif()
 
 find_program(CLANG_FORMAT clang-format)

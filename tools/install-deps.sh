@@ -11,7 +11,8 @@ packages=(
   libgmsh-dev gmsh
   libvtk9-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
-  python3-numpy python3-matplotlib python3-vtk9 xvfb xauth
+  python3-numpy python3-vtk9 xvfb xauth
+  python3-dev pybind11-dev python3-pybind11
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,26 @@
+# Python bindings: the extension module `carbody` (pybind11 from Debian: pybind11-dev,
+# python3-pybind11), built into build/python/ so that
+#   PYTHONPATH=build/python /usr/bin/python3 -c "import carbody"
+# works after tools/build.sh. `cmake --install` puts it where Debian's python3 looks
+# (<prefix>/lib/python3.X/dist-packages: /usr/local/lib/python3.11/dist-packages by default).
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+pybind11_add_module(carbody_python carbody_module.cpp)
+set_target_properties(carbody_python PROPERTIES
+  OUTPUT_NAME carbody
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(carbody_python PRIVATE carbody_pipeline carbody_build_info carbody_warnings)
+
+set(CARBODY_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where `cmake --install` puts the Python module (relative to the prefix)")
+install(TARGETS carbody_python LIBRARY DESTINATION ${CARBODY_PYTHON_INSTALL_DIR})
+
+if(CARBODY_BUILD_TESTS)
+  add_test(NAME python_bindings
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                   /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_carbody.py
+                   --carbody $<TARGET_FILE:carbody>)
+  set_tests_properties(python_bindings PROPERTIES LABELS regression)
+endif()
