@@ -3,6 +3,9 @@
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import carbody"
 # works after tools/build.sh. `cmake --install` puts it where Debian's python3 looks
 # (<prefix>/lib/python3.X/dist-packages: /usr/local/lib/python3.11/dist-packages by default).
+# Debian's interpreter, not another python3 first on the PATH (pyenv): the module is built for it.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "pybind11's name for it")
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 REQUIRED CONFIG)
 
