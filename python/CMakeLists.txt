@@ -6,10 +6,18 @@
 # Debian's interpreter, not another python3 first on the PATH (pyenv): the module is built for it.
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "pybind11's name for it")
+# Its headers as it reports them (FindPython otherwise can take another installation's include
+# directory, e.g. pyenv's, whose Python.h does not match the interpreter).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_paths()['include'])"
+                OUTPUT_VARIABLE CARBODY_PYTHON_INCLUDE OUTPUT_STRIP_TRAILING_WHITESPACE
+                COMMAND_ERROR_IS_FATAL ANY)
+set(Python3_INCLUDE_DIR ${CARBODY_PYTHON_INCLUDE})
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 REQUIRED CONFIG)
 
-pybind11_add_module(carbody_python carbody_module.cpp)
+# NO_EXTRAS: no link-time optimisation (the carbody libraries are not LTO objects; it only
+# lengthens the link)
+pybind11_add_module(carbody_python NO_EXTRAS carbody_module.cpp)
 set_target_properties(carbody_python PROPERTIES
   OUTPUT_NAME carbody
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)

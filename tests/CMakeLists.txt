@@ -19,11 +19,13 @@ carbody_add_gtest(test_core LABEL unit
     unit/elements/test_point_mass_spring.cpp
     unit/elements/test_shell_mitc4.cpp
     unit/elements/test_shell_tri3.cpp
+    unit/elements/test_shell_obstacle_course.cpp
     unit/dof/test_dof_map.cpp
     unit/assembly/test_assembler.cpp
     unit/core/test_products.cpp
     unit/post/test_mode_correlation.cpp
-  LIBS carbody::core)
+    unit/post/test_eigen_sensitivity.cpp
+  LIBS carbody::assembly carbody::post)
 
 # Its own main(): the process re-executes itself with the huge-page malloc tunable first.
 carbody_add_gtest(test_huge_pages LABEL unit
@@ -41,6 +43,7 @@ carbody_add_gtest(test_solver LABEL unit
     unit/solver/test_modal_solver.cpp
     unit/solver/test_slicing.cpp
     unit/solver/test_block_krylov_schur.cpp
+    unit/solver/test_modal_request.cpp
   LIBS carbody::solver)
 
 carbody_add_gtest(test_pipeline LABEL regression
@@ -55,7 +58,9 @@ carbody_add_gtest(test_pipeline LABEL regression
     regression/test_inp_reader.cpp
     regression/test_inp_writer.cpp
     regression/test_reduction.cpp
+    regression/test_modal_request.cpp
     regression/test_compare.cpp
+    regression/test_update.cpp
   LIBS carbody::pipeline VTK::IOXML nlohmann_json::nlohmann_json)
 add_dependencies(test_pipeline carbody)
 
@@ -69,7 +74,7 @@ add_dependencies(test_cli_environment carbody)
 # The parametric ICF coach generator end to end (generate at h = 0.5 m, read back, solve).
 carbody_add_gtest(test_coach LABEL regression
   SOURCES regression/test_coach.cpp
-  LIBS carbody::pipeline carbody::mesh_gen)
+  LIBS carbody::pipeline carbody::generators)
 
 carbody_add_gtest(test_dva LABEL unit
   SOURCES unit/dva/test_dva.cpp
@@ -82,3 +87,19 @@ carbody_add_gtest(test_ride LABEL unit
 carbody_add_gtest(test_dva_fe LABEL regression
   SOURCES regression/test_dva_fe.cpp regression/test_ride_fe.cpp
   LIBS carbody::pipeline)
+
+# Hostile inputs through the executable: exit 2 naming file/line/entity, nothing written.
+# Every input that ever crashed (fuzz/regressions/) through its reader.
+carbody_add_gtest(test_hostile LABEL regression
+  SOURCES regression/test_hostile_inputs.cpp regression/test_fuzz_regressions.cpp
+  LIBS carbody::pipeline)
+add_dependencies(test_hostile carbody)
+
+# The layering of docs/ARCHITECTURE.md: every #include <carbody/...> against the table, and a
+# self-test that a planted arrow against it is reported.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME architecture_layering
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture_layering_self_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layering.py ${PROJECT_SOURCE_DIR} --self-test)
+set_tests_properties(architecture_layering architecture_layering_self_test PROPERTIES LABELS unit)

@@ -11,8 +11,9 @@ packages=(
   libgmsh-dev gmsh
   libvtk9-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
-  python3-numpy python3-vtk9 xvfb xauth
+  python3-numpy python3-matplotlib python3-vtk9 xvfb xauth
   python3-dev pybind11-dev python3-pybind11
+  clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -31,6 +31,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--model", default=os.path.join(ROOT, "meshes", "icf_coach", "coach.yaml"))
     parser.add_argument("--factors", type=float, nargs="+", default=[0.25, 0.5, 1.0, 2.0, 4.0])
+    parser.add_argument("--fmax", type=float, default=35.0,
+                        help="band top [Hz]: above the stiffest E3 mode (default 35)")
     parser.add_argument("--out", default="e3_mount_study.png")
     args = parser.parse_args()
 
@@ -42,28 +44,34 @@ def main():
           f"E3 on {len(mounts)} mounts, kz = {k0[mounts[0]][2]:.4g} N/m each "
           f"(read in {time.perf_counter() - start:.1f} s)")
 
-    base = carbody.solve(model)
-    cert = base.certificate
-    print(f"baseline: {base.n_modes} modes up to {cert['fmax_hz']:g} Hz, Sturm count "
-          f"{cert['sturm_count']}, max residual {cert['max_residual']:.1e}")
-    for i in range(6, 12):
-        print(f"  mode {i + 1:2d} {base.frequencies[i]:8.4f} Hz  {base.labels[i]}")
+    t0 = time.perf_counter()
+    base = carbody.solve(model, fmax=args.fmax)
+    summary = base.summary
+    print(f"baseline: {summary['request']['solved']}: {base.n_modes} modes, Sturm count "
+          f"{summary['sturm_count']} at {summary['sturm_shift_hz']:.2f} Hz, max residual "
+          f"{summary['max_residual']:.1e}, {summary['rigid_modes']['found']} rigid modes "
+          f"({time.perf_counter() - t0:.1f} s)")
+    for i in range(6, 16):
+        print(f"  mode {i + 1:2d} {base.frequencies[i]:8.4f} Hz  {base.label_texts[i]}")
 
     rows = []
+    print("\n factor  kz per mount  E3 mode  label fraction  1st vert. bending  modes  solve")
+    print("            [MN/m]       [Hz]                       [Hz]                     [s]")
     for factor in args.factors:
         for name in mounts:
             model.set_spring_stiffness(name, factor * k0[name])
         t0 = time.perf_counter()
-        solution = base if factor == 1.0 else carbody.solve(model)
+        solution = base if factor == 1.0 else carbody.solve(model, fmax=args.fmax)
+        seconds = 0.0 if factor == 1.0 else time.perf_counter() - t0
         e3 = find_mode(solution, "equipment: E3")
         bending = find_mode(solution, "1st vertical bending")
         rows.append((factor,
                      solution.frequencies[e3] if e3 is not None else np.nan,
                      solution.frequencies[bending] if bending is not None else np.nan,
                      solution.n_modes))
-        print(f"E3 mounts x {factor:4g}: E3 mode {rows[-1][1]:7.3f} Hz, 1st vertical bending "
-              f"{rows[-1][2]:7.3f} Hz, {solution.n_modes} modes "
-              f"({time.perf_counter() - t0:.1f} s)")
+        share = solution.label_fractions[e3] if e3 is not None else np.nan
+        print(f"{factor:7g}  {factor * k0[mounts[0]][2] / 1e6:12.2f}  {rows[-1][1]:7.3f}  "
+              f"{share:14.2f}  {rows[-1][2]:17.3f}  {solution.n_modes:5d}  {seconds:5.1f}")
     for name in mounts:
         model.set_spring_stiffness(name, k0[name])
 

@@ -1,16 +1,18 @@
 // carbody command-line interface: parses arguments, calls the pipeline, maps errors to exit codes
 // (0 ok, 2 bad input, 3 numerical failure).
 #include <CLI/CLI.hpp>
+#include <carbody/core/atomic_file.hpp>
 #include <carbody/core/data_files.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/huge_pages.hpp>
 #include <carbody/core/version.hpp>
 #include <carbody/dva/dva_pipeline.hpp>
-#include <carbody/mesh/coach_generator.hpp>
+#include <carbody/generators/coach_generator.hpp>
 #include <carbody/pipeline/compare_pipeline.hpp>
 #include <carbody/pipeline/export_pipeline.hpp>
 #include <carbody/pipeline/fe_dva.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
+#include <carbody/pipeline/update_pipeline.hpp>
 #include <carbody/reduction/reduce_pipeline.hpp>
 #include <carbody/ride/ride_indices.hpp>
 #include <iostream>
@@ -22,10 +24,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", carbody::version_line(), "version and git revision, then exit");
 
   carbody::SolveOptions solve;
-  double fmax = 0.0;
-  int max_modes = 0;
-  CLI::App* solve_command =
-      app.add_subcommand("solve", "all modes up to fmax, certified by a Sturm count");
+  double fmax = 0.0, fmin = 0.0;
+  int max_modes = 0, modes = 0;
+  CLI::App* solve_command = app.add_subcommand(
+      "solve", "the modes the model asks for (N lowest and/or a band), certified by Sturm counts");
   solve_command->add_option("model", solve.model_path, "model file (.yaml, .inp, .bdf/.nas/.dat)")
       ->required();
   solve_command
@@ -34,10 +36,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"SI", "mm-t-s", "in-lbf-s"}, CLI::ignore_case))
       ->default_val("SI");
   solve_command->add_option("--out", solve.out_dir, "output directory (modes.csv, summary.json)");
-  CLI::Option* fmax_option =
-      solve_command->add_option("--fmax", fmax, "band upper limit [Hz] (overrides analysis.fmax)");
-  CLI::Option* max_modes_option =
-      solve_command->add_option("--max-modes", max_modes, "safety cap on the number of modes");
+  CLI::Option* modes_option = solve_command->add_option(
+      "--modes", modes,
+      "the N lowest modes (in the band, with --fmin/--fmax; overrides the model)");
+  CLI::Option* fmin_option = solve_command->add_option(
+      "--fmin", fmin, "band lower end [Hz] (overrides the model's; default -infinity)");
+  CLI::Option* fmax_option = solve_command->add_option(
+      "--fmax", fmax, "band upper end [Hz] (overrides the model's; default +infinity)");
+  CLI::Option* max_modes_option = solve_command->add_option(
+      "--max-modes", max_modes, "safety cap on the modes of a band without --modes");
   solve_command->add_flag("-q,--quiet", solve.quiet, "no progress and no table");
 
   carbody::ExportOptions export_options;
@@ -60,7 +67,7 @@ int main(int argc, char** argv) {
       "band [Hz]: without --modes the deck asks for the Sturm count below it");
   CLI::Option* export_modes_option = export_command->add_option(
       "--modes", export_modes,
-      "*FREQUENCY number of modes (default: all below --fmax, else analysis.max_modes)");
+      "*FREQUENCY number of modes (default: the count below --fmax, else the model's request)");
   export_command
       ->add_option("--units", export_options.units, "unit system of a .inp/.bdf input deck")
       ->check(CLI::IsMember({"SI", "mm-t-s", "in-lbf-s"}, CLI::ignore_case))
@@ -200,6 +207,15 @@ int main(int argc, char** argv) {
   compare_command->add_flag("--keep-rigid", compare.keep_rigid, "also pair the rigid-body modes");
   compare_command->add_flag("-q,--quiet", compare.quiet, "no table on stdout");
 
+  carbody::UpdateOptions update;
+  CLI::App* update_command = app.add_subcommand(
+      "update", "update model parameters to measured frequencies and mode shapes");
+  update_command->add_option("model", update.model_path, "model file (.yaml)")->required();
+  update_command->add_option("--targets", update.targets_path, "targets file (.yaml)")->required();
+  update_command->add_option("--out", update.out_dir, "output directory (updated.yaml, ...)")
+      ->required();
+  update_command->add_flag("-q,--quiet", update.quiet, "no progress and no table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -207,6 +223,13 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    if (*modes_option) solve.modes = modes;
+    if (*fmin_option) solve.fmin_hz = fmin;
+    // One policy for every subcommand's --out: checked before any work (`--out ""` included).
+    for (const CLI::App* command : app.get_subcommands()) {
+      const CLI::Option* out = command->get_option_no_throw("--out");
+      if (out && out->count() > 0) carbody::check_output_directory(out->as<std::string>());
+    }
     if (*fmax_option) solve.fmax_hz = fmax;
     if (*max_modes_option) solve.max_modes = max_modes;
     if (*solve_command) return carbody::run_solve(solve);
@@ -219,6 +242,7 @@ int main(int argc, char** argv) {
     }
     if (*quality_command) return carbody::run_quality(quality);
     if (*compare_command) return carbody::run_compare(compare);
+    if (*update_command) return carbody::run_update(update);
     if (*dva_command) return carbody::dva::run_dva_job(dva);
     if (*ride_command) return carbody::ride::run_ride(ride);
     if (*reduce_command) {

@@ -3,30 +3,16 @@
 #include <algorithm>
 #include <carbody/core/error.hpp>
 #include <carbody/io/gmsh_reader.hpp>
+#include <carbody/io/gmsh_session.hpp>
+#include <carbody/io/msh_check.hpp>
 #include <filesystem>
 #include <map>
-#include <mutex>
 #include <set>
 #include <unordered_map>
 
 namespace carbody {
 
 namespace {
-
-/// Gmsh keeps global state: one session at a time, always finalised.
-class GmshSession {
- public:
-  GmshSession() {
-    gmsh::initialize();
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.Verbosity", 1);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
-
-std::mutex gmsh_mutex;
 
 CellType to_cell_type(int gmsh_type, const std::string& path) {
   switch (gmsh_type) {
@@ -55,15 +41,17 @@ CellType to_cell_type(int gmsh_type, const std::string& path) {
 }  // namespace
 
 Mesh read_gmsh_mesh(const std::string& path) {
-  CARBODY_REQUIRE(std::filesystem::exists(path), path << ": mesh file not found");
-  std::lock_guard<std::mutex> lock(gmsh_mutex);
+  CARBODY_REQUIRE(std::filesystem::is_regular_file(path), path << ": mesh file not found");
+  const bool geometry = std::filesystem::path(path).extension() == ".geo";
+  // libgmsh trusts the counts and tags of a .msh file; a malformed one must not reach it.
+  if (!geometry) check_msh_file(path);
   GmshSession session;
   try {
     gmsh::open(path);
   } catch (...) {
     CARBODY_REQUIRE(false, path << ": Gmsh could not read the file (not a mesh or a corrupt file)");
   }
-  if (std::filesystem::path(path).extension() == ".geo") gmsh::model::mesh::generate(2);
+  if (geometry) gmsh::model::mesh::generate(2);
 
   Mesh mesh;
   std::vector<std::size_t> node_tags;

@@ -3,6 +3,8 @@
 /// equipment, couplings, boundaries, the first *FREQUENCY step).
 #include <algorithm>
 #include <carbody/core/error.hpp>
+#include <carbody/core/limits.hpp>
+#include <carbody/elements/beam3d.hpp>
 #include <carbody/elements/point_mass.hpp>
 #include <carbody/io/inp_reader.hpp>
 #include <cctype>
@@ -286,6 +288,14 @@ class InpBuilder {
     return *value;
   }
 
+  /// An id: an integer in [1, kMaxId] (core/limits.hpp).
+  long id(const Block& block, const DataLine& line, std::size_t i, const char* what) const {
+    const long value = integer(block, line, i, what);
+    const auto reason = invalid_id(value);
+    CARBODY_REQUIRE(!reason, block.where(line.line) << ": " << what << ": " << *reason);
+    return value;
+  }
+
   int node(long id, const std::string& where) const {
     const int index = m_model.mesh.find_node(id);
     CARBODY_REQUIRE(index >= 0, where << ": node " << id << " is not defined by *NODE");
@@ -299,7 +309,7 @@ class InpBuilder {
       if (block.keyword == "NODE") {
         const std::string nset = to_upper(block.param("NSET"));
         for (const DataLine& line : block.data) {
-          const long id = integer(block, line, 0, "node number");
+          const long id = this->id(block, line, 0, "node number");
           const Vec3 x(number(block, line, 1, "x", 0.0), number(block, line, 2, "y", 0.0),
                        number(block, line, 3, "z", 0.0));
           CARBODY_REQUIRE(m_model.mesh.find_node(id) < 0,
@@ -334,7 +344,7 @@ class InpBuilder {
     for (const DataLine& line : block.data) {
       const std::vector<std::string>& values = line.values;
       const int at = line.line;
-      const long id = integer(block, line, 0, "element number");
+      const long id = this->id(block, line, 0, "element number");
       CARBODY_REQUIRE(!m_elements.count(id), block.where(at)
                                                  << ": element " << id << " is defined twice");
       CARBODY_REQUIRE(static_cast<int>(values.size()) - 1 == count->second,
@@ -375,14 +385,22 @@ class InpBuilder {
       }
       for (const DataLine& line : block.data) {
         if (generate) {
-          const long first = integer(block, line, 0, "first"),
-                     last = integer(block, line, 1, "last");
+          const long first = id(block, line, 0, "first"), last = id(block, line, 1, "last");
           const long step = line.values.size() > 2 && !line.values[2].empty()
                                 ? integer(block, line, 2, "increment")
                                 : 1;
           CARBODY_REQUIRE(step > 0 && last >= first,
                           block.where(line.line)
                               << ": GENERATE needs first <= last and increment > 0");
+          // Every generated id must exist, so a range longer than the deck's nodes or elements
+          // is an error, found before anything is allocated.
+          const long defined =
+              nodes ? m_model.mesh.n_nodes() : static_cast<long>(m_elements.size());
+          CARBODY_REQUIRE((last - first) / step < defined,
+                          block.where(line.line)
+                              << ": GENERATE " << first << ", " << last << ", " << step << " lists "
+                              << (last - first) / step + 1 << " ids, but the deck defines only "
+                              << defined << (nodes ? " nodes" : " elements"));
           for (long id = first; id <= last; id += step) ids.push_back(id);
           continue;
         }
@@ -1151,8 +1169,8 @@ class InpBuilder {
   void read_frequency() {
     const auto list = blocks("FREQUENCY");
     if (list.empty()) {
-      m_notes.push_back("no *FREQUENCY step: analysis defaults apply (fmax " +
-                        std::to_string(m_model.analysis.fmax_hz) + " Hz)");
+      m_notes.push_back("no *FREQUENCY step: the default band (every mode below " +
+                        std::to_string(kDefaultFmaxHz) + " Hz) applies");
       return;
     }
     if (list.size() > 1)
@@ -1160,23 +1178,30 @@ class InpBuilder {
     const Block& block = *list.front();
     CARBODY_REQUIRE(!block.data.empty(),
                     block.where() << ": the data line (number of modes, fmin, fmax) is missing");
+    // The data line as Abaqus and CalculiX define it (core/modal_request.hpp): number of
+    // eigenvalues (blank, Abaqus: all in the range), minimum and maximum frequency of interest
+    // [cycles/time] (blank: 0 and +infinity).
     const DataLine& line = block.data.front();
-    const long n = integer(block, line, 0, "number of eigenfrequencies");
-    CARBODY_REQUIRE(n > 0, block.where(line.line)
-                               << ": the number of eigenfrequencies must be > 0");
-    m_model.analysis.max_modes = static_cast<int>(n);
-    const double lower = number(block, line, 1, "lower frequency", 0.0);
-    if (lower > 0.0)
-      m_notes.push_back(block.where(line.line) +
-                        ": lower frequency ignored: carbody reports the modes below it too");
-    if (line.values.size() > 2 && !line.values[2].empty()) {
-      const double upper = number(block, line, 2, "upper frequency");
-      CARBODY_REQUIRE(upper > 0.0, block.where(line.line) << ": the upper frequency must be > 0");
-      m_model.analysis.fmax_hz = upper;
-    } else {
-      m_notes.push_back(block.where(line.line) + ": no upper frequency: the band is up to fmax = " +
-                        std::to_string(m_model.analysis.fmax_hz) + " Hz (default); give --fmax");
+    const std::string at = block.where(line.line);
+    ModalRequest& request = m_model.analysis.request;
+    request.source = {"deck", at};
+    auto given = [&](std::size_t i) { return line.values.size() > i && !line.values[i].empty(); };
+    if (given(0)) {
+      const long n = integer(block, line, 0, "number of eigenfrequencies");
+      CARBODY_REQUIRE(n > 0, at << ": the number of eigenfrequencies must be > 0");
+      request.n_modes = static_cast<int>(n);
     }
+    const double lower = number(block, line, 1, "lower frequency", 0.0);
+    CARBODY_REQUIRE(lower >= 0.0, at << ": the lower frequency must be >= 0");
+    if (lower > 0.0) request.f_low_hz = lower;
+    if (given(2)) {
+      const double upper = number(block, line, 2, "upper frequency");
+      CARBODY_REQUIRE(upper > lower, at << ": the upper frequency must be > the lower frequency ("
+                                        << lower << ")");
+      request.f_high_hz = upper;
+    }
+    CARBODY_REQUIRE(request.n_modes || request.f_high_hz,
+                    at << ": give the number of eigenfrequencies or the upper frequency");
   }
 
   std::string m_path;

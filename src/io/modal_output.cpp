@@ -1,5 +1,6 @@
+#include <carbody/core/atomic_file.hpp>
+#include <carbody/core/json_file.hpp>
 #include <carbody/core/process_memory.hpp>
-#include <carbody/io/atomic_file.hpp>
 #include <carbody/io/modal_output.hpp>
 #include <cmath>
 #include <iomanip>
@@ -50,7 +51,9 @@ void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
   });
 }
 
-void write_summary_json(const std::string& path, const SolveOutcome& o) {
+namespace {
+
+nlohmann::json summary_json(const SolveOutcome& o) {
   using nlohmann::json;
   json j;
   j["model_file"] = o.model_file;
@@ -61,8 +64,26 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   j["sturm_count"] = o.modal.sturm_count;
   j["sturm_shift_hz"] = frequency_hz(o.modal.sturm_shift_omega2);
   j["band_capped"] = o.modal.capped;
-  j["fmax_hz"] = o.fmax_hz;
-  j["max_modes"] = o.max_modes;
+  // The request as read (before the default band applies) and the certificate's Sturm counts.
+  const ModalRequest& solved = o.modal.request;
+  auto optional_number = [](const auto& value) { return value ? json(*value) : json(nullptr); };
+  j["request"] = {{"asked", o.request.asks() ? describe(o.request) : "nothing"},
+                  {"solved", describe(solved)},
+                  {"n_modes", optional_number(solved.n_modes)},
+                  {"f_low_hz", optional_number(solved.f_low_hz)},
+                  {"f_high_hz", optional_number(solved.f_high_hz)},
+                  {"max_modes", solved.max_modes},
+                  {"source", {{"kind", solved.source.kind}, {"where", solved.source.where}}}};
+  json certificate = json::array();
+  for (const CertificatePoint& point : o.modal.certificate) {
+    certificate.push_back({{"at", point.what},
+                           {"frequency_hz", frequency_hz(point.omega2)},
+                           {"omega2", point.omega2},
+                           {"sturm_count", point.count}});
+  }
+  j["certificate"] = certificate;
+  j["fmax_hz"] = optional_number(solved.f_high_hz);
+  j["max_modes"] = solved.n_modes.value_or(solved.max_modes);
   j["max_residual"] = o.modal.max_residual;
   j["max_orthogonality_error"] = o.modal.max_orthogonality_error;
   j["max_shift_invert_residual"] = o.modal.max_shift_invert_residual;
@@ -129,7 +150,17 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   j["timings"] = timings;
   j["warnings"] = o.warnings;
   j["reader_notes"] = o.reader_notes;
-  write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+  return j;
+}
+
+}  // namespace
+
+void write_summary_json(const std::string& path, const SolveOutcome& outcome) {
+  write_json_file(path, summary_json(outcome));
+}
+
+std::string summary_json_text(const SolveOutcome& outcome) {
+  return json_text(summary_json(outcome));
 }
 
 void print_mode_table(std::ostream& out, const SolveOutcome& o) {
@@ -141,8 +172,8 @@ void print_mode_table(std::ostream& out, const SolveOutcome& o) {
   out << "  nodes " << o.n_nodes << ", equations " << o.n_equations << ", total mass " << std::fixed
       << std::setprecision(3) << m.mass << " kg, centre of mass (" << m.center_of_mass.x() << ", "
       << m.center_of_mass.y() << ", " << m.center_of_mass.z() << ") m\n";
-  out << "  " << r.n_modes() << " modes up to " << std::setprecision(2) << o.fmax_hz << " Hz"
-      << (r.capped ? " (capped by max_modes)" : "") << "; Sturm count " << r.sturm_count
+  out << "  " << r.n_modes() << " modes: " << describe(r.request) << " (" << r.request.source.where
+      << ")" << (r.capped ? ", capped by max_modes" : "") << "; Sturm count " << r.sturm_count
       << "; rigid modes " << o.rigid.found << " (expected " << o.rigid.expected << ")\n\n";
   out << "  mode  frequency [Hz]  " << std::left << std::setw(kShapeWidth)
       << "shape (energy fraction)" << std::right

@@ -1,8 +1,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <carbody/core/atomic_file.hpp>
 #include <carbody/core/error.hpp>
-#include <carbody/io/atomic_file.hpp>
+#include <carbody/core/json_file.hpp>
 #include <carbody/pipeline/fe_dva.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <cmath>
@@ -208,6 +209,14 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
       }
     }
   });
+  write_file_atomically(dir + "/dva.json", [&](std::ostream& out) {
+    out << fe_dva_json_text(report, options.direction) << "\n";
+  });
+}
+
+}  // namespace
+
+std::string fe_dva_json_text(const FeDvaReport& report, const std::string& direction) {
   nlohmann::json summary;
   summary["input"] = report.model_file;
   summary["route"] = "FE";
@@ -216,7 +225,7 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
   summary["target"] = {{"mode", report.target_mode + 1},
                        {"label", report.target_label},
                        {"frequency_hz", report.target_frequency_hz},
-                       {"axis", options.direction}};
+                       {"axis", direction}};
   nlohmann::json items = nlohmann::json::array();
   for (std::size_t k = 0; k < report.items.size(); ++k) {
     const AbsorberDesign& d = report.designs[k].design;
@@ -253,11 +262,8 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
     configurations[config.name] = {{"status", config.outcome.status}, {"modes", modes}};
   }
   summary["configurations"] = configurations;
-  write_file_atomically(dir + "/dva.json",
-                        [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+  return json_text(summary);
 }
-
-}  // namespace
 
 std::vector<EquipmentItem> find_equipment(const Model& model,
                                           std::vector<std::string>* rigid_names) {
@@ -382,7 +388,8 @@ FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings) {
   if (settings.mode > 0) {
     CARBODY_REQUIRE(settings.mode <= n_bare,
                     model.source << ": --mode " << settings.mode << ": the bare body has only "
-                                 << n_bare << " modes up to " << bare_outcome.fmax_hz << " Hz");
+                                 << n_bare << " modes (" << describe(bare_outcome.modal.request)
+                                 << ")");
     report.target_mode = settings.mode - 1;
   } else {
     std::string labels;
@@ -395,8 +402,9 @@ FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings) {
                 bare_outcome.labels[j].label;
     }
     CARBODY_REQUIRE(report.target_mode >= 0,
-                    model.source << ": DVA (FE): no bare-body mode up to " << bare_outcome.fmax_hz
-                                 << " Hz is labelled '1st vertical bending' (modes: " << labels
+                    model.source << ": DVA (FE): no bare-body mode ("
+                                 << describe(bare_outcome.modal.request)
+                                 << ") is labelled '1st vertical bending' (modes: " << labels
                                  << "); choose one with --mode N");
   }
   report.target_label = bare_outcome.labels[report.target_mode].label;
@@ -432,21 +440,27 @@ FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings) {
   return report;
 }
 
-int run_fe_dva(const DvaOptions& options) {
-  CARBODY_REQUIRE(!options.study,
-                  options.input_path
-                      << ": --study runs on a vehicle file (analytic beam); "
-                         "the FE route re-solves the given and the tuned model instead");
+FeDvaSettings fe_dva_settings(const DvaOptions& options) {
   CARBODY_REQUIRE(options.mode >= 0, "--mode must be >= 1, got " << options.mode);
   FeDvaSettings settings;
   settings.mode = options.mode;
   settings.axis = parse_axis(options.direction);
   settings.verbose = !options.quiet;
+  return settings;
+}
+
+int run_fe_dva(const DvaOptions& options) {
+  CARBODY_REQUIRE(!options.study,
+                  options.input_path
+                      << ": --study runs on a vehicle file (analytic beam); "
+                         "the FE route re-solves the given and the tuned model instead");
+  const FeDvaSettings settings = fe_dva_settings(options);
+  if (!options.out_dir.empty()) check_output_directory(options.out_dir);
   const Model model = read_model(options.input_path);
   const FeDvaReport report = analyse_fe_dva(model, settings);
   if (!options.quiet) print_report(report, std::cout);
   if (options.out_dir.empty()) return 0;
-  std::filesystem::create_directories(options.out_dir);
+  prepare_output_directory(options.out_dir);
   write_outputs(options.out_dir, options, report);
   const std::filesystem::path input(options.input_path);
   std::string tuned_file;

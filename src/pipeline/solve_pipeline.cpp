@@ -1,4 +1,5 @@
 #include <carbody/assembly/element_loop.hpp>
+#include <carbody/core/atomic_file.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/process_memory.hpp>
 #include <carbody/core/timing.hpp>
@@ -10,10 +11,13 @@
 #include <carbody/io/vtk_writer.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <carbody/post/modal_quantities.hpp>
+#include <carbody/post/rigid_basis.hpp>
 #include <carbody/quality/quality_output.hpp>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace carbody {
 
@@ -32,6 +36,29 @@ class Stopwatch {
 };
 
 }  // namespace
+
+double rigid_reference_hz(const ModalResult& modal) {
+  if (modal.request.f_high_hz) return *modal.request.f_high_hz;
+  double reference = 0.0;
+  for (const CertificatePoint& point : modal.certificate)
+    reference = std::max(reference, frequency_hz(point.omega2));
+  return reference > 0.0 ? reference : kDefaultFmaxHz;
+}
+
+void apply_request_options(const SolveOptions& options, ModalRequest& request) {
+  if (!options.modes && !options.fmin_hz && !options.fmax_hz && !options.max_modes) return;
+  std::ostringstream given;
+  if (options.modes) given << " --modes " << *options.modes;
+  if (options.fmin_hz) given << " --fmin " << *options.fmin_hz;
+  if (options.fmax_hz) given << " --fmax " << *options.fmax_hz;
+  if (options.max_modes) given << " --max-modes " << *options.max_modes;
+  const std::string overridden = request.asks() ? " over " + request.source.where : "";
+  if (options.modes) request.n_modes = *options.modes;
+  if (options.fmin_hz) request.f_low_hz = *options.fmin_hz;
+  if (options.fmax_hz) request.f_high_hz = *options.fmax_hz;
+  if (options.max_modes) request.max_modes = *options.max_modes;
+  if (request.asks()) request.source = {"cli", given.str().substr(1) + overridden};
+}
 
 Model read_model(const std::string& path, const std::string& units) {
   std::string extension = std::filesystem::path(path).extension().string();
@@ -57,8 +84,7 @@ SolveOutcome solve_model(const Model& model, bool verbose) {
   outcome.model_file = model.source;
   outcome.input_units = model.input_units;
   outcome.reader_notes = model.notes;
-  outcome.fmax_hz = model.analysis.fmax_hz;
-  outcome.max_modes = model.analysis.max_modes;
+  outcome.request = model.analysis.request;
   outcome.mass_scheme = model.analysis.mass;
 
   outcome.dofs = std::make_shared<const DofMap>(model, active_dofs(model));
@@ -96,22 +122,25 @@ SolveOutcome solve_model(const Model& model, bool verbose) {
   }
 
   ModalOptions options;
-  options.fmax_hz = model.analysis.fmax_hz;
-  options.max_modes = model.analysis.max_modes;
   options.shift_fraction = model.analysis.shift_fraction;
   options.verbose = verbose;
-  outcome.modal = solve_modal_band(system.K, system.M, options);
+  outcome.modal = solve_modal(system.K, system.M, model.analysis.request, options);
   outcome.timings.emplace_back("factorize", outcome.modal.timings.factorize);
   outcome.timings.emplace_back("lanczos", outcome.modal.timings.lanczos);
   outcome.timings.emplace_back("sturm", outcome.modal.timings.sturm);
   outcome.timings.emplace_back("verification", outcome.modal.timings.verification);
   clock.lap();
 
-  // Rigid modes: below 1e-3·fmax, well under any flexible car-body mode and above the roundoff
-  // level of computed rigid modes.
+  // Rigid modes: below 1e-3·f_ref, well under any flexible car-body mode and above the roundoff
+  // level of computed rigid modes; f_ref the band's top, or for an N-lowest request the
+  // certificate's count point above the last mode.
+  // The zero-frequency modes are rotated onto rigid-body motions first (post/rigid_basis.hpp).
   const Eigen::MatrixXd rigid = rigid_body_fields(model.mesh, dofs, outcome.mass.center_of_mass);
+  const double rigid_threshold_hz = 1e-3 * rigid_reference_hz(outcome.modal);
+  rotate_rigid_modes(system.K, system.M, rigid, outcome.mass.inertia,
+                     std::pow(2.0 * kPi * rigid_threshold_hz, 2), outcome.modal);
   outcome.rigid = check_rigid_modes(system.K, system.M, rigid, outcome.modal, model.mesh, dofs,
-                                    1e-3 * model.analysis.fmax_hz);
+                                    rigid_threshold_hz);
   outcome.participation = participation(system.M, outcome.modal.modes, rigid);
   outcome.labels = label_modes(model, dofs, outcome.modal);
   outcome.timings.emplace_back("post", clock.lap());
@@ -150,6 +179,7 @@ quality::QualityReport check_model_quality(const Model& model) {
 }
 
 int run_quality(const QualityOptions& options) {
+  if (!options.out_dir.empty()) check_output_directory(options.out_dir);
   const std::string extension = std::filesystem::path(options.path).extension().string();
   quality::QualityReport report;
   if (extension == ".msh" || extension == ".geo") {
@@ -159,27 +189,37 @@ int run_quality(const QualityOptions& options) {
   }
   quality::print_quality_report(report, std::cout);
   if (!options.out_dir.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(options.out_dir, error);
-    CARBODY_REQUIRE(!error, options.out_dir << ": cannot create the output directory ("
-                                            << error.message() << ")");
+    prepare_output_directory(options.out_dir);
     quality::write_quality_json(report,
                                 (std::filesystem::path(options.out_dir) / "quality.json").string());
   }
   return 0;
 }
 
+void write_solve_outputs(const std::string& out_dir, const Model& model,
+                         const quality::QualityReport& quality_report, SolveOutcome& outcome) {
+  Stopwatch clock;
+  prepare_output_directory(out_dir);
+  const std::filesystem::path dir(out_dir);
+  write_modes_csv((dir / "modes.csv").string(), outcome);
+  quality::write_quality_json(quality_report, (dir / "quality.json").string());
+  write_mode_files(out_dir, model, outcome, &quality_report);
+  write_uff_modes((dir / "modes.unv").string(), model, outcome);
+  outcome.timings.emplace_back("output", clock.lap());
+  write_summary_json((dir / "summary.json").string(), outcome);
+}
+
 int run_solve(const SolveOptions& options) {
   const bool verbose = !options.quiet;
   Stopwatch clock;
   if (verbose) std::cerr << "carbody: reading " << options.model_path << "\n";
+  if (!options.out_dir.empty()) check_output_directory(options.out_dir);
   Model model = read_model(options.model_path, options.units);
   if (verbose) {
     for (const auto& note : model.notes)
       std::cerr << "carbody: " << model.source << ": " << note << "\n";
   }
-  if (options.fmax_hz) model.analysis.fmax_hz = *options.fmax_hz;
-  if (options.max_modes) model.analysis.max_modes = *options.max_modes;
+  apply_request_options(options, model.analysis.request);
   validate(model);
   const double read_seconds = clock.lap();
 
@@ -205,20 +245,8 @@ int run_solve(const SolveOptions& options) {
   outcome.timings.insert(outcome.timings.begin(), {"quality", quality_seconds});
   outcome.timings.insert(outcome.timings.begin(), {"read", read_seconds});
   clock.lap();
-  if (!options.out_dir.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(options.out_dir, error);
-    CARBODY_REQUIRE(!error, options.out_dir << ": cannot create the output directory ("
-                                            << error.message() << ")");
-    write_modes_csv((std::filesystem::path(options.out_dir) / "modes.csv").string(), outcome);
-    quality::write_quality_json(quality_report,
-                                (std::filesystem::path(options.out_dir) / "quality.json").string());
-    write_mode_files(options.out_dir, model, outcome, &quality_report);
-    write_uff_modes((std::filesystem::path(options.out_dir) / "modes.unv").string(), model,
-                    outcome);
-    outcome.timings.emplace_back("output", clock.lap());
-    write_summary_json((std::filesystem::path(options.out_dir) / "summary.json").string(), outcome);
-  }
+  if (!options.out_dir.empty())
+    write_solve_outputs(options.out_dir, model, quality_report, outcome);
   if (verbose) print_mode_table(std::cout, outcome);
   if (!outcome.ok()) std::cerr << "carbody: " << outcome.status << ": " << outcome.message << "\n";
   return outcome.ok() ? 0 : 3;

@@ -10,8 +10,8 @@
 ///    property (per orientation for beams); *MATERIAL + *ELASTIC + *DENSITY per distinct material.
 ///  - shell section: thickness, OFFSET = −offset/thickness: exact. (A Model shell has one thickness
 ///    and no nonstructural mass: the coach generator already folds a region's bending thickness and
-///    smeared mass into an equivalent plate t, E_eq, ρ_eq, mesh/coach_generator.hpp, which the deck
-///    carries unchanged.)
+///    smeared mass into an equivalent plate t, E_eq, ρ_eq, generators/coach_generator.hpp, which
+///    the deck carries unchanged.)
 ///  - beam section: CalculiX 2.20 expands B31 into bricks and takes only SECTION=RECT for it (tried
 ///    on a cantilever: BOX and PIPE "can only be used for B32R elements", CIRC "use quadratic
 ///    elements", I "unknown section", GENERAL "can only be used for U1 elements", and U1 stops in
@@ -68,6 +68,7 @@ namespace carbody {
 
 struct InpExportOptions {
   int n_modes = 10;      ///< *FREQUENCY: number of eigenfrequencies (> 0)
+  double fmin_hz = 0.0;  ///< *FREQUENCY: lower frequency of interest [Hz] (0: none written)
   double fmax_hz = 0.0;  ///< band the deck is meant for (comment only; 0: not stated)
   std::string command;   ///< command line that made the deck (comment only)
 };
@@ -77,7 +78,7 @@ struct InpExportOptions {
 std::vector<std::string> write_inp(const Model& model, std::ostream& out,
                                    const InpExportOptions& options);
 
-/// As above, to `path` (atomically, io/atomic_file.hpp).
+/// As above, to `path` (atomically, core/atomic_file.hpp).
 std::vector<std::string> write_inp_file(const Model& model, const std::string& path,
                                         const InpExportOptions& options);
 

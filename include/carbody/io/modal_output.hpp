@@ -1,6 +1,6 @@
 #pragma once
 /// Outputs of `carbody solve`: DIR/modes.csv, DIR/summary.json and the table on stdout.
-/// Files are written atomically (io/atomic_file.hpp).
+/// Files are written atomically (core/atomic_file.hpp).
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/post/mass_properties.hpp>
 #include <carbody/post/modal_quantities.hpp>
@@ -28,8 +28,7 @@ struct SolveOutcome {
   RigidModeCheck rigid;
   MassProperties mass;
   MassScheme mass_scheme = MassScheme::Consistent;
-  double fmax_hz = 0.0;
-  int max_modes = 0;
+  ModalRequest request;  ///< the request as read (source: card, key or CLI); modal.request resolved
   int n_nodes = 0;
   int n_equations = 0;
   int n_fixed_dofs = 0;
@@ -45,7 +44,11 @@ struct SolveOutcome {
 double frequency_hz(double omega2);
 
 void write_modes_csv(const std::string& path, const SolveOutcome& outcome);
+/// DIR/summary.json: status, the request as read and as solved, the certificate (Sturm counts at
+/// each certificate point), residuals, rigid-mode check, mass properties, labels, timings.
 void write_summary_json(const std::string& path, const SolveOutcome& outcome);
+/// The JSON text write_summary_json writes (for the Python bindings' certificate).
+std::string summary_json_text(const SolveOutcome& outcome);
 void print_mode_table(std::ostream& out, const SolveOutcome& outcome);
 
 }  // namespace carbody

@@ -33,7 +33,7 @@ struct ParaviewScriptOptions {
   double amplitude = 1.0;                 ///< peak |displacement| of the step files [m]
 };
 
-/// Writes the script to `path` atomically (io/atomic_file.hpp).
+/// Writes the script to `path` atomically (core/atomic_file.hpp).
 void write_paraview_script(const std::string& path, const ParaviewScriptOptions& options);
 
 }  // namespace carbody

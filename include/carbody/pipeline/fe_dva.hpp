@@ -1,5 +1,5 @@
 #pragma once
-/// The FE route of `carbody dva` (issue 10): equipment items of a carbody model as dynamic
+/// The FE route of `carbody dva`: equipment items of a carbody model as dynamic
 /// vibration absorbers on one mode of the FE car body, their optimum mounts, and the re-solved
 /// coupled modes.
 ///
@@ -9,7 +9,7 @@
 /// car body (typically RBE3 reference nodes over the underframe pads). Point masses without such
 /// springs are rigidly attached (part of the body) and are listed, not tuned.
 ///
-/// Procedure (seed paper §4, SEED.md "FE generalisation"):
+/// Procedure (seed paper §4, docs/reference/SEED.md "FE generalisation"):
 ///  1. Bare body: the model without the items (their point masses, mounts and leg RBE2s removed;
 ///     the mount points stay, driven by their RBE3 links). Solved with the model's analysis band.
 ///  2. The target mode: `mode` (1-based in the bare body's mode list) or, by default, the first
@@ -109,6 +109,15 @@ struct FeDvaReport {
 /// Steps 1–5 on a model already read (no files). Throws InputError when the model has no items,
 /// no target mode, or a solve fails (the solver status is named).
 FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings);
+
+/// The FE route's settings from the options of `carbody dva` (mode, direction, quiet); throws
+/// InputError for a negative mode or a direction other than x, y, z.
+FeDvaSettings fe_dva_settings(const DvaOptions& options);
+
+/// The text of DIR/dva.json for a report: input, bare mass, the target mode (`direction` is the
+/// mount axis as given: x, y or z), per item the design and its branches, the rigid items, and per
+/// configuration the status and the modes (frequency, label, MAC against the target).
+std::string fe_dva_json_text(const FeDvaReport& report, const std::string& direction);
 
 /// `carbody dva MODEL --out DIR`: prints the report; writes DIR/dva.csv (the analytic route's
 /// columns; position = x − body_origin_x, mass_ratio = m / bare mass, shape_value = φ with its sign
