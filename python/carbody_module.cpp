@@ -409,6 +409,22 @@ PYBIND11_MODULE(carbody, m) {
           },
           py::arg("group"), py::arg("thickness"), "thickness [m] of the shell section on a group")
       .def(
+          "spring",
+          [](const Model& self, const std::string& name) {
+            const Spring& spring = self.springs[spring_index(self, name)];
+            py::dict d;
+            d["node_a"] = self.mesh.node_id(spring.node_a);
+            d["node_b"] = spring.node_b == kGround ? py::object(py::none())
+                                                   : py::cast(self.mesh.node_id(spring.node_b));
+            d["stiffness"] = Eigen::VectorXd(spring.stiffness);
+            d["damping"] = Eigen::VectorXd(spring.damping);
+            d["axes"] = Eigen::Matrix3d(spring.axes);
+            return d;
+          },
+          py::arg("name"),
+          "node ids (node_b None: ground), stiffness [N/m, N m/rad] and damping [N s/m, N m s/rad] "
+          "in the spring axes, axes (rows: the spring axes in global coordinates)")
+      .def(
           "spring_stiffness",
           [](const Model& self, const std::string& name) {
             return Eigen::VectorXd(self.springs[spring_index(self, name)].stiffness);

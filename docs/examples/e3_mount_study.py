@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
-"""Parameter study in one Python process: the default ICF coach (meshes/icf_coach/coach.yaml) is
-read once, solved, then its E3 transformer mounts are made softer and stiffer and the model is
-solved again each time, without re-reading any file. Plots the E3 equipment mode and the first
-vertical bending against the mount stiffness (docs/python.md shows the output).
+"""Parameter study in one Python process: the default ICF coach (meshes/icf_coach/coach.yaml, the
+model of tools/run-default.sh) is read once and solved, then the stiffness of its E3 transformer
+mounts is scaled and the model solved again for each factor, without re-reading any file. Prints a
+table and plots the E3 mode and the first vertical bending against the mount stiffness
+(docs/python.md shows the output).
 
     PYTHONPATH=build/python /usr/bin/python3 docs/examples/e3_mount_study.py [--out study.png]
 
-(matplotlib: Debian package python3-matplotlib.)
+The E3 mode is the mode with the largest share of its strain energy in E3's mounts (when that
+share is at least --min-share, else the motion of E3 is spread over several modes): with
+mass-normalised shapes the strain energy of a mode is phi^T K phi = omega^2, and a mount's part of
+it is sum_i k_i (u_a - u_b)_i^2 in the spring axes (matplotlib: Debian package python3-matplotlib).
 """
 import argparse
 import os
@@ -19,79 +23,113 @@ import carbody
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def find_mode(solution, text):
-    """Index of the first mode whose label contains `text` (None if there is none)."""
+def find_label(solution, text):
+    """Index of the first mode labelled `text` (None if there is none)."""
     for i, label in enumerate(solution.labels):
-        if text in label:
+        if label == text:
             return i
     return None
+
+
+def mount_energy_shares(solution, coordinates, springs):
+    """Per mode, the share of its strain energy (phi^T K phi = omega^2) in the given springs
+    (elements/spring6.hpp): each node's motion carried rigidly to the spring's midpoint p,
+    u(p) = u + theta x (p - x), then sum_i k_i (R (u_a(p) - u_b(p)))_i^2 over the 6 components,
+    R the spring axes. Node ids -> rows of `coordinates` as in solution.node_ids."""
+    index = {node_id: i for i, node_id in enumerate(solution.node_ids)}
+    shapes = solution.shapes
+    energy = np.zeros(solution.n_modes)
+    for spring in springs:
+        a = index[spring["node_a"]]
+        b = index[spring["node_b"]] if spring["node_b"] is not None else None
+        p = coordinates[a] if b is None else 0.5 * (coordinates[a] + coordinates[b])
+
+        def at_p(node):
+            u = shapes[:, node, :]
+            return np.hstack([u[:, :3] + np.cross(u[:, 3:], p - coordinates[node]), u[:, 3:]])
+
+        d = at_p(a) - (at_p(b) if b is not None else 0.0)
+        local = np.hstack([d[:, :3] @ spring["axes"].T, d[:, 3:] @ spring["axes"].T])
+        energy += local ** 2 @ spring["stiffness"]
+    return np.where(solution.omega2 > 1e-6, energy / np.maximum(solution.omega2, 1e-6), 0.0)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--model", default=os.path.join(ROOT, "meshes", "icf_coach", "coach.yaml"))
-    parser.add_argument("--factors", type=float, nargs="+", default=[0.25, 0.5, 1.0, 2.0, 4.0])
+    parser.add_argument("--item", default="E3", help="point mass whose mounts are scaled")
+    parser.add_argument("--factors", type=float, nargs="+", default=[0.125, 0.25, 0.5, 1.0, 2.0])
     parser.add_argument("--fmax", type=float, default=35.0,
-                        help="band top [Hz]: above the stiffest E3 mode (default 35)")
+                        help="band top [Hz], above the E3 bounce mode at the stiffest mounts")
+    parser.add_argument("--min-share", type=float, default=0.3,
+                        help="mount energy share below which no mode is called the E3 mode")
     parser.add_argument("--out", default="e3_mount_study.png")
     args = parser.parse_args()
 
     start = time.perf_counter()
     model = carbody.load_model(args.model)
-    mounts = [name for name in model.springs if name.startswith("E3_mount")]
+    item = model.point_mass(args.item)
+    coordinates = model.coordinates
+    mounts = [name for name in model.springs if name.startswith(args.item + "_mount")]
     k0 = {name: model.spring_stiffness(name) for name in mounts}
-    print(f"{model.source}: {model.n_nodes} nodes, {len(model.springs)} springs, "
-          f"E3 on {len(mounts)} mounts, kz = {k0[mounts[0]][2]:.4g} N/m each "
-          f"(read in {time.perf_counter() - start:.1f} s)")
-
-    t0 = time.perf_counter()
-    base = carbody.solve(model, fmax=args.fmax)
-    summary = base.summary
-    print(f"baseline: {summary['request']['solved']}: {base.n_modes} modes, Sturm count "
-          f"{summary['sturm_count']} at {summary['sturm_shift_hz']:.2f} Hz, max residual "
-          f"{summary['max_residual']:.1e}, {summary['rigid_modes']['found']} rigid modes "
-          f"({time.perf_counter() - t0:.1f} s)")
-    for i in range(6, 16):
-        print(f"  mode {i + 1:2d} {base.frequencies[i]:8.4f} Hz  {base.label_texts[i]}")
+    print(f"{os.path.relpath(model.source)}: {model.n_nodes} nodes, {len(model.springs)} springs; {args.item} "
+          f"{item['mass']:g} kg on {len(mounts)} mounts, kz = {k0[mounts[0]][2] / 1e6:.2f} MN/m "
+          f"each (read in {time.perf_counter() - start:.1f} s)")
 
     rows = []
-    print("\n factor  kz per mount  E3 mode  label fraction  1st vert. bending  modes  solve")
-    print("            [MN/m]       [Hz]                       [Hz]                     [s]")
+    header = ("factor", "kz/mount", f"{args.item} mode", "mount energy", "label of that mode",
+              "1st v. bending", "modes", "solve")
+    units = ("", "[MN/m]", "[Hz]", "", "", "[Hz]", "", "[s]")
+    layout = "{:>6}  {:>8}  {:>9}  {:>12}  {:<36}  {:>14}  {:>5}  {:>5}"
+    print()
+    print(layout.format(*header))
+    print(layout.format(*units))
     for factor in args.factors:
         for name in mounts:
             model.set_spring_stiffness(name, factor * k0[name])
         t0 = time.perf_counter()
-        solution = base if factor == 1.0 else carbody.solve(model, fmax=args.fmax)
-        seconds = 0.0 if factor == 1.0 else time.perf_counter() - t0
-        e3 = find_mode(solution, "equipment: E3")
-        bending = find_mode(solution, "1st vertical bending")
-        rows.append((factor,
-                     solution.frequencies[e3] if e3 is not None else np.nan,
-                     solution.frequencies[bending] if bending is not None else np.nan,
-                     solution.n_modes))
-        share = solution.label_fractions[e3] if e3 is not None else np.nan
-        print(f"{factor:7g}  {factor * k0[mounts[0]][2] / 1e6:12.2f}  {rows[-1][1]:7.3f}  "
-              f"{share:14.2f}  {rows[-1][2]:17.3f}  {solution.n_modes:5d}  {seconds:5.1f}")
+        solution = carbody.solve(model, fmax=args.fmax)
+        seconds = time.perf_counter() - t0
+        if factor == args.factors[0]:
+            summary = solution.summary
+            print(f"  (first solve: {summary['request']['solved']}, Sturm count "
+                  f"{summary['sturm_count']} at {summary['sturm_shift_hz']:.2f} Hz = modes found, "
+                  f"max residual {summary['max_residual']:.1e})")
+        share = mount_energy_shares(solution, coordinates, [model.spring(n) for n in mounts])
+        bounce = int(np.argmax(share))
+        bending = find_label(solution, "1st vertical bending")
+        distinct = share[bounce] >= args.min_share
+        rows.append((factor, solution.frequencies[bounce] if distinct else np.nan,
+                     solution.frequencies[bending] if bending is not None else np.nan))
+        print(layout.format(f"{factor:g}", f"{factor * k0[mounts[0]][2] / 1e6:.2f}",
+                            f"{solution.frequencies[bounce]:.3f}" + ("" if distinct else "*"),
+                            f"{share[bounce]:.2f}", solution.label_texts[bounce][:36],
+                            f"{rows[-1][2]:.3f}",
+                            solution.n_modes, f"{seconds:.1f}"))
+    if any(np.isnan(row[1]) for row in rows):
+        print(f"* no mode below {args.fmax:g} Hz has {args.min_share:g} of its strain energy in "
+              f"the {args.item} mounts: the mode with the largest share is shown, not plotted")
     for name in mounts:
         model.set_spring_stiffness(name, k0[name])
 
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    factors, e3_hz, bending_hz, _ = (np.array(column) for column in zip(*rows))
+    factors, bounce_hz, bending_hz = (np.array(column) for column in zip(*rows))
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    ax.semilogx(factors, e3_hz, "o-", label="equipment: E3 (transformer on its mounts)")
+    ax.semilogx(factors, bounce_hz, "o-", label=f"{args.item} on its mounts (largest mount energy)")
     ax.semilogx(factors, bending_hz, "s-", label="1st vertical bending of the body")
-    ax.set_xlabel("E3 mount stiffness / initial stiffness")
+    ax.set_xlabel(f"{args.item} mount stiffness / initial stiffness")
     ax.set_ylabel("frequency [Hz]")
     ax.set_xticks(factors)
     ax.set_xticklabels([f"{f:g}" for f in factors])
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
-    ax.set_title("ICF coach, free-free: E3 mount stiffness study")
+    ax.set_title(f"ICF coach, free-free: {args.item} mount stiffness study")
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)
-    print(f"wrote {args.out}; total {time.perf_counter() - start:.1f} s in one process")
+    print(f"\nwrote {args.out}; {len(rows)} solves, {time.perf_counter() - start:.1f} s in one "
+          f"process")
 
 
 if __name__ == "__main__":

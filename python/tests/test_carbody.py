@@ -203,6 +203,11 @@ class Bindings(unittest.TestCase):
         z_mode = int(np.argmax(first.effective_mass[:, 2]))
         self.assertAlmostEqual(abs(first.shapes[z_mode, 0, 2]), 1 / math.sqrt(m), delta=1e-9)
         # Stiffer mount and heavier box, no file read.
+        spring = model.spring("mount")
+        self.assertIsNone(spring["node_b"])
+        self.assertEqual(spring["node_a"], model.point_mass("box")["node_id"])
+        np.testing.assert_array_equal(spring["stiffness"], k)
+        np.testing.assert_array_equal(spring["axes"], np.eye(3))
         model.set_spring_stiffness("mount", k * 4)
         np.testing.assert_allclose(model.spring_stiffness("mount"), k * 4)
         model.set_point_mass("box", mass=2 * m)
