@@ -209,6 +209,14 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
       }
     }
   });
+  write_file_atomically(dir + "/dva.json", [&](std::ostream& out) {
+    out << fe_dva_json_text(report, options.direction) << "\n";
+  });
+}
+
+}  // namespace
+
+std::string fe_dva_json_text(const FeDvaReport& report, const std::string& direction) {
   nlohmann::json summary;
   summary["input"] = report.model_file;
   summary["route"] = "FE";
@@ -217,7 +225,7 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
   summary["target"] = {{"mode", report.target_mode + 1},
                        {"label", report.target_label},
                        {"frequency_hz", report.target_frequency_hz},
-                       {"axis", options.direction}};
+                       {"axis", direction}};
   nlohmann::json items = nlohmann::json::array();
   for (std::size_t k = 0; k < report.items.size(); ++k) {
     const AbsorberDesign& d = report.designs[k].design;
@@ -254,10 +262,8 @@ void write_outputs(const std::string& dir, const DvaOptions& options, const FeDv
     configurations[config.name] = {{"status", config.outcome.status}, {"modes", modes}};
   }
   summary["configurations"] = configurations;
-  write_json_file(dir + "/dva.json", summary);
+  return json_text(summary);
 }
-
-}  // namespace
 
 std::vector<EquipmentItem> find_equipment(const Model& model,
                                           std::vector<std::string>* rigid_names) {
@@ -434,16 +440,21 @@ FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings) {
   return report;
 }
 
-int run_fe_dva(const DvaOptions& options) {
-  CARBODY_REQUIRE(!options.study,
-                  options.input_path
-                      << ": --study runs on a vehicle file (analytic beam); "
-                         "the FE route re-solves the given and the tuned model instead");
+FeDvaSettings fe_dva_settings(const DvaOptions& options) {
   CARBODY_REQUIRE(options.mode >= 0, "--mode must be >= 1, got " << options.mode);
   FeDvaSettings settings;
   settings.mode = options.mode;
   settings.axis = parse_axis(options.direction);
   settings.verbose = !options.quiet;
+  return settings;
+}
+
+int run_fe_dva(const DvaOptions& options) {
+  CARBODY_REQUIRE(!options.study,
+                  options.input_path
+                      << ": --study runs on a vehicle file (analytic beam); "
+                         "the FE route re-solves the given and the tuned model instead");
+  const FeDvaSettings settings = fe_dva_settings(options);
   if (!options.out_dir.empty()) check_output_directory(options.out_dir);
   const Model model = read_model(options.input_path);
   const FeDvaReport report = analyse_fe_dva(model, settings);

@@ -56,6 +56,12 @@ struct QualityOptions {
 /// `carbody quality`: prints the report, writes DIR/quality.json. Returns 0; throws InputError.
 int run_quality(const QualityOptions& options);
 
+/// The files of `carbody solve --out DIR`: modes.csv, quality.json, the VTK mode files and
+/// open_in_paraview.py (io/vtk_writer.hpp), modes.unv (io/uff.hpp) and summary.json (with the
+/// output time in its timings). Creates DIR when needed (core/atomic_file.hpp).
+void write_solve_outputs(const std::string& out_dir, const Model& model,
+                         const quality::QualityReport& quality_report, SolveOutcome& outcome);
+
 /// The full job. Returns the process exit code: 0 ok, 3 numerical failure; throws InputError.
 int run_solve(const SolveOptions& options);
 
