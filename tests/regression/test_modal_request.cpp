@@ -130,12 +130,18 @@ TEST(DeckRequest, SolvingTheExportOfAModelReproducesItsModesWithNoOption) {
 }
 
 TEST(DeckRequest, TheRigidModesOfAFreePlateAreTheSixRigidBodyMotionsWithTheirFullMass) {
-  // The 0.6 × 0.3 m, 5 mm steel plate: m = ρ t a b, inertias about its centre (principal axes x,
-  // y, z by symmetry) m b²/12, m a²/12, m (a² + b²)/12 (thin plate; the shells' rotary inertia
-  // ρ t³/12 adds ~3e-7 of them).
-  const double a = 0.6, b = 0.3, m = 7850.0 * 0.005 * a * b;
-  const double reference[6] = {
-      m, m, m, m * b * b / 12.0, m * a * a / 12.0, m * (a * a + b * b) / 12.0};
+  // The 0.6 × 0.3 m, 5 mm steel plate: m = ρ t a b; inertias about its centre (principal axes x,
+  // y, z by symmetry) m (b² + t²)/12, m (a² + t²)/12 (the solid plate's: the shells' rotary
+  // inertia ρ t³/12 per area is the t² term) and m (a² + b²)/12 + m t²/12 about z (the shell
+  // model's rotary inertia is isotropic, shell_drilling.hpp, so the drilling rotation carries it
+  // too: 5.6e-5 above the solid plate's value).
+  const double a = 0.6, b = 0.3, t = 0.005, m = 7850.0 * t * a * b;
+  const double reference[6] = {m,
+                               m,
+                               m,
+                               m * (b * b + t * t) / 12.0,
+                               m * (a * a + t * t) / 12.0,
+                               m * (a * a + b * b + t * t) / 12.0};
   const SolveOutcome o =
       solve_model(read_model(write_deck("rigid", plate_deck("EIGRL,1,,,8", false))), false);
   ASSERT_TRUE(o.ok()) << o.message;
@@ -146,7 +152,7 @@ TEST(DeckRequest, TheRigidModesOfAFreePlateAreTheSixRigidBodyMotionsWithTheirFul
     EXPECT_EQ(o.labels[i].label, std::string("rigid: ") + names[i]);
     for (int j = 0; j < 6; ++j) {
       const double expected = i == j ? reference[j] : 0.0;
-      EXPECT_NEAR(o.participation.effective_mass(i, j), expected, 1e-5 * reference[j])
+      EXPECT_NEAR(o.participation.effective_mass(i, j), expected, 1e-7 * reference[j])
           << "direction " << j;
     }
   }
