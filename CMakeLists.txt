@@ -11,12 +11,6 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(CARBODY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CARBODY_BUILD_PYTHON "Build the Python module carbody into build/python (pybind11)" ON)
-if(CARBODY_BUILD_PYTHON)
-  # The Python extension links the static carbody libraries into a shared object: their code must
-  # be position independent (Debian's gcc makes PIE code by default, which a shared object cannot
-  # take: references to libstdc++'s data would need copy relocations).
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 # Checking builds (tools/run-sanitizers.sh): the whole tree, tests included, with AddressSanitizer
 # and UndefinedBehaviorSanitizer; CARBODY_FUZZ adds libFuzzer coverage instrumentation and the
 # fuzz/ targets (clang only, implies CARBODY_SANITIZE). Build modes of everything, so global flags.
@@ -33,6 +27,18 @@ if(CARBODY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(CARBODY_SANITIZE AND CARBODY_BUILD_PYTHON)
+  # An ASan-instrumented extension module only loads into a python3 started with the ASan runtime
+  # preloaded; the checking build leaves the module out.
+  message(STATUS "CARBODY_SANITIZE: the Python module is not built")
+  set(CARBODY_BUILD_PYTHON OFF)
+endif()
+if(CARBODY_BUILD_PYTHON)
+  # The Python extension links the static carbody libraries into a shared object: their code must
+  # be position independent (Debian's gcc makes PIE code by default, which a shared object cannot
+  # take: references to libstdc++'s data would need copy relocations).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
