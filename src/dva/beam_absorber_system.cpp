@@ -123,8 +123,7 @@ CoupledModes BeamAbsorberSystem::undamped_modes() const {
   for (Eigen::Index i = 0; i < omega2.size(); ++i) {
     const bool is_rigid = std::abs(omega2(i)) < zero_tolerance;
     if (is_rigid) ++modes.n_rigid;
-    modes.frequency_hz.push_back(is_rigid ? 0.0
-                                          : std::sqrt(std::max(omega2(i), 0.0)) / (2.0 * kPi));
+    modes.frequency_hz.push_back(is_rigid ? 0.0 : frequency_hz(omega2(i)));
   }
   modes.energy_share = modes.shapes.cwiseProduct(m_mass * modes.shapes);
   for (Eigen::Index i = 0; i < omega2.size(); ++i) {

@@ -13,8 +13,6 @@ namespace {
 const char* kDirections[6] = {"x", "y", "z", "rx", "ry", "rz"};
 }
 
-double frequency_hz(double omega2) { return omega2 > 0.0 ? std::sqrt(omega2) / (2.0 * kPi) : 0.0; }
-
 void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << "mode,frequency_hz,omega2,generalized_mass";

@@ -67,6 +67,11 @@ RigidModeCheck check_rigid_modes(const SparseMatrix& K, const SparseMatrix& M,
                                            .eigenvalues();
   for (int k = 0; k < rigid_omega2.size(); ++k)
     check.expected += rigid_omega2(k) < threshold_omega2 ? 1 : 0;
+  // The rigid modes the request asks for: none when its band starts above zero; at most its mode
+  // count (or the cap of a band request).
+  const ModalRequest& request = result.request;
+  if (request.f_low_hz && *request.f_low_hz > 0.0) check.expected = 0;
+  check.expected = std::min(check.expected, request.n_modes.value_or(request.max_modes));
   std::vector<int> near_zero;
   for (int i = 0; i < result.n_modes(); ++i) {
     if (result.omega2(i) < threshold_omega2) near_zero.push_back(i);

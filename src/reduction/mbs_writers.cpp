@@ -13,8 +13,6 @@ namespace carbody {
 
 namespace {
 
-double to_hz(double omega2) { return omega2 > 0.0 ? std::sqrt(omega2) / (2.0 * kPi) : 0.0; }
-
 std::string scientific(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.16e", value);
@@ -206,7 +204,7 @@ nlohmann::json body_json(const ReducedBody& body, const std::string& prefix) {
   for (int k = 0; k < nm; ++k) {
     modes.push_back({{"index", k + 1},
                      {"kind", to_string(body.kinds[static_cast<std::size_t>(k)])},
-                     {"frequency_hz", to_hz(body.omega2(k))},
+                     {"frequency_hz", frequency_hz(body.omega2(k))},
                      {"omega2", body.omega2(k)},
                      {"generalized_mass", body.mass(k, k)},
                      {"generalized_stiffness", body.stiffness(k, k)}});
@@ -448,7 +446,7 @@ void write_sid_fem(std::ostream& out, const ReducedBody& body) {
     std::snprintf(line, sizeof line, "ielastq (%4d)", k + 1);
     out << "                " << padded(line, 32);
     std::snprintf(line, sizeof line, "= Eigen Mode %4d : %12.3f Hz", k + 1 + body.n_rigid_removed,
-                  to_hz(body.omega2(k)));
+                  frequency_hz(body.omega2(k)));
     out << line << "\n";
   }
   out << "           end refmod \n           frame \n";

@@ -19,7 +19,6 @@ namespace carbody {
 
 namespace {
 
-double hz(double omega2) { return omega2 > 0.0 ? std::sqrt(omega2) / (2.0 * kPi) : 0.0; }
 double omega2_of(double frequency_hz) { return std::pow(2.0 * kPi * frequency_hz, 2); }
 
 Eigen::MatrixXd times(const SparseMatrix& A, const Eigen::MatrixXd& X) {
@@ -50,8 +49,8 @@ void compare(FrequencyComparison& c, const Eigen::VectorXd& full_omega2,
   c.max_relative_error =
       full_omega2.size() > reduced_omega2.size() ? 1.0 : 0.0;  // a missing mode is 100 %
   for (Eigen::Index i = 0; i < n; ++i) {
-    c.full_hz(i) = hz(full_omega2(i));
-    c.reduced_hz(i) = hz(reduced_omega2(i));
+    c.full_hz(i) = frequency_hz(full_omega2(i));
+    c.reduced_hz(i) = frequency_hz(reduced_omega2(i));
     c.max_relative_error =
         std::max(c.max_relative_error, std::abs(c.reduced_hz(i) - c.full_hz(i)) / c.full_hz(i));
   }
@@ -459,7 +458,7 @@ void print_reduction_report(std::ostream& out, const ReductionOutcome& outcome) 
   out << "  mode  kind               frequency [Hz]  generalised mass\n";
   for (int k = 0; k < body.n_modes(); ++k) {
     std::snprintf(line, sizeof line, "  %4d  %-17s  %14.4f  %16.6g\n", k + 1,
-                  to_string(body.kinds[static_cast<std::size_t>(k)]), hz(body.omega2(k)),
+                  to_string(body.kinds[static_cast<std::size_t>(k)]), frequency_hz(body.omega2(k)),
                   body.mass(k, k));
     out << line;
   }

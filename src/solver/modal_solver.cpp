@@ -137,8 +137,6 @@ Index verification_block_width(Index n) {
   return std::clamp<Index>(width, 8, kResidualBlock);
 }
 
-double frequency_hz(double omega2) { return std::sqrt(std::max(omega2, 0.0)) / (2.0 * kPi); }
-
 /// Progress lines on stderr, one write per line so that they do not interleave.
 class ProgressLog {
  public:
@@ -673,8 +671,8 @@ struct BandPlan {
   Index k_max = 0;                ///< last wanted mode from the bottom (count_low + N)
   Index wanted = 0;               ///< modes to compute from the bottom (k_max + 1 for a gap)
   bool cap_is_max_modes = false;  ///< N is the max_modes cap (the request has no n_modes)
-  double f_low_hz() const { return std::sqrt(std::max(omega2_low, 0.0)) / (2.0 * kPi); }
-  double f_high_hz() const { return std::sqrt(std::max(omega2_high, 0.0)) / (2.0 * kPi); }
+  double f_low_hz() const { return frequency_hz(omega2_low); }
+  double f_high_hz() const { return frequency_hz(omega2_high); }
 };
 
 /// Records one Sturm count of the certificate.

@@ -159,3 +159,27 @@ TEST(DeckRequest, TheRigidModesOfAFreePlateAreTheSixRigidBodyMotionsWithTheirFul
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DeckRequest, ABandAboveZeroOnAFreePlateGivesItsElasticModesWithoutTheRigidOnes) {
+  // EIGRL V1 = 1 Hz, ND = 6: the 6 lowest modes above 1 Hz, the rigid modes outside the band.
+  // Reference: the elastic modes 7–12 of the same plate asked for its 12 lowest modes (the same
+  // model under another request: rigid modes included, so the band's lower end is what differs).
+  const SolveOutcome all =
+      solve_model(read_model(write_deck("free_all", plate_deck("EIGRL,1,,,12", false))), false);
+  ASSERT_TRUE(all.ok()) << all.status << ": " << all.message;
+  ASSERT_EQ(all.modal.n_modes(), 12);
+  const SolveOutcome band =
+      solve_model(read_model(write_deck("free_band", plate_deck("EIGRL,1,1.,,6", false))), false);
+  ASSERT_TRUE(band.ok()) << band.status << ": " << band.message;
+  EXPECT_EQ(band.rigid.expected, 0);
+  EXPECT_EQ(band.rigid.found, 0);
+  ASSERT_EQ(band.modal.n_modes(), 6);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(band.modal.omega2[i], all.modal.omega2[6 + i], 1e-8 * all.modal.omega2[11])
+        << "mode " << i + 1;
+  }
+}
+
+}  // namespace

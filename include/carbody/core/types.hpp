@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace carbody {
@@ -51,5 +52,11 @@ inline const char* mass_scheme_name(MassScheme scheme) {
 }
 
 inline constexpr double kPi = 3.14159265358979323846;
+
+/// Frequency f = √(ω²) / 2π [Hz] of an eigenvalue ω² [rad²/s²]; 0 for ω² ≤ 0 (the round-off
+/// negatives of rigid modes, a shift below zero) and for NaN.
+inline double frequency_hz(double omega2) {
+  return omega2 > 0.0 ? std::sqrt(omega2) / (2.0 * kPi) : 0.0;
+}
 
 }  // namespace carbody

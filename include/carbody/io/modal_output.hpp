@@ -40,9 +40,6 @@ struct SolveOutcome {
   bool ok() const { return status == "ok"; }
 };
 
-/// Frequency [Hz] of an eigenvalue ω² (0 for the tiny negative values of rigid modes).
-double frequency_hz(double omega2);
-
 void write_modes_csv(const std::string& path, const SolveOutcome& outcome);
 /// DIR/summary.json: status, the request as read and as solved, the certificate (Sturm counts at
 /// each certificate point), residuals, rigid-mode check, mass properties, labels, timings.
