@@ -13,6 +13,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
   python3-numpy python3-matplotlib python3-vtk9 xvfb xauth
   clang-format
+  # the checking build (tools/run-sanitizers.sh, tools/run-fuzz.sh): clang with the ASan, UBSan
+  # and libFuzzer runtimes; llvm-symbolizer for the sanitizers' stack traces
+  clang-14 libclang-rt-14-dev llvm-14
 )
 missing=()
 for p in "${packages[@]}"; do

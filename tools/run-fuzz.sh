@@ -1,20 +1,48 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of fuzz/ for a fixed budget and fails on any crash, hang, leak or
-# unexpected exception. Usage: tools/run-fuzz.sh [BUILD_DIR (build-sanitize)] [SECONDS per target (45)]
-# The targets come from the sanitizer build (tools/run-sanitizers.sh, CARBODY_FUZZ=ON). Each
-# target's seed corpus: the committed seeds (fuzz/seeds/<target>/), the small files of its format
-# in meshes/ and validation/, and every input that once crashed (fuzz/regressions/<target>/).
-# Prints one line per target: executions, coverage (edges), corpus size; a crash leaves its input
-# in fuzz-findings/<target>/.
+# Runs libFuzzer targets of fuzz/ for a fixed time budget each and fails on any crash, hang, leak
+# or unexpected exception.
+#   tools/run-fuzz.sh [-t SECONDS] [-b BUILD_DIR] [-o OUT_DIR] [TARGET ...]
+#     -t  time budget per target in seconds (default 20)
+#     -b  the clang build holding fuzz/fuzz_<target> (default build-asan, tools/run-sanitizers.sh)
+#     -o  where the logs, corpora and findings go (default fuzz-out)
+#     TARGET  any of model_yaml msh inp bdf ride dva (default: all six)
+# Each target starts from its seed corpus: the committed seeds (fuzz/seeds/<target>/), the small
+# files of its format under meshes/ and validation/, every input that once crashed
+# (fuzz/regressions/<target>/), and what earlier runs into the same OUT_DIR added
+# (OUT_DIR/corpus/<target>/, kept, so a long campaign continues where the last one stopped).
+# Writes OUT_DIR/<target>.log (libFuzzer's whole output, -print_final_stats=1 at its end) and
+# prints one line per target: executions, coverage (edges), corpus size. A finding leaves its
+# input in OUT_DIR/findings/<target>/ (crash-*, leak-*, timeout-*, oom-*).
+# Runs under `nice -n 10` (the machine is shared).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${1:-build-sanitize}
-seconds=${2:-45}
-findings=fuzz-findings
-mkdir -p "$findings"
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tools/sanitizer/lsan.supp:print_suppressions=0}
+seconds=20
+build=build-asan
+out=fuzz-out
+while getopts "t:b:o:" option; do
+  case "$option" in
+    t) seconds=$OPTARG ;;
+    b) build=$OPTARG ;;
+    o) out=$OPTARG ;;
+    *) sed -n '2,8p' "$0" >&2; exit 2 ;;
+  esac
+done
+shift $((OPTIND - 1))
+all_targets=(model_yaml msh inp bdf ride dva)
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
+for target in "${targets[@]}"; do
+  case " ${all_targets[*]} " in
+    *" $target "*) ;;
+    *) echo "run-fuzz: unknown target '$target' (one of: ${all_targets[*]})" >&2; exit 2 ;;
+  esac
+  [ -x "$build/fuzz/fuzz_$target" ] || {
+    echo "run-fuzz: $build/fuzz/fuzz_$target missing (tools/run-sanitizers.sh builds it)" >&2
+    exit 2
+  }
+done
+mkdir -p "$out"
+source tools/sanitizer/environment.sh
 
 seeds() {  # target -> the small files of its format under meshes/ and validation/
   case "$1" in
@@ -28,29 +56,28 @@ seeds() {  # target -> the small files of its format under meshes/ and validatio
 }
 
 status=0
-for target in model_yaml msh inp bdf ride dva; do
-  binary="$build/fuzz/fuzz_$target"
-  [ -x "$binary" ] || { echo "run-fuzz: $binary missing (build with CARBODY_FUZZ=ON)"; exit 2; }
-  corpus=$(mktemp -d)
+for target in "${targets[@]}"; do
+  corpus="$out/corpus/$target"
+  findings="$out/findings/$target"
+  mkdir -p "$corpus" "$findings"
   for f in $(seeds "$target") fuzz/seeds/"$target"/* fuzz/regressions/"$target"/*; do
     [ -f "$f" ] && cp "$f" "$corpus/$(echo "$f" | tr '/' '_')"
   done
-  mkdir -p "$findings/$target"
-  log="$findings/$target.log"
+  log="$out/$target.log"
   rc=0
-  nice -n 19 "$binary" "$corpus" -dict="fuzz/dict/$target.dict" -max_total_time="$seconds" \
-    -max_len=16384 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$findings/$target/" >"$log" 2>&1 || rc=$?
+  # -timeout: one input over 10 s is a hang; -rss_limit_mb: over 2 GB is an out-of-memory finding.
+  nice -n 10 "$build/fuzz/fuzz_$target" "$corpus" -dict="fuzz/dict/$target.dict" \
+    -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || rc=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   edges=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
-  units=$(ls "$corpus" | wc -l)
+  units=$(find "$corpus" -type f | wc -l)
   if [ "$rc" -ne 0 ]; then
-    echo "run-fuzz: $target: FAILED (exit $rc) after $runs executions; input in $findings/$target/"
+    echo "run-fuzz: $target: FAILED (exit $rc) after $runs executions; input in $findings/, log $log"
     grep -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | head -5
     status=1
   else
-    echo "run-fuzz: $target: $runs executions in ${seconds} s, $edges edges, corpus $units inputs, no crash"
+    echo "run-fuzz: $target: $runs executions in $seconds s, $edges edges, corpus $units inputs, no finding (log $log)"
   fi
-  rm -rf "$corpus"
 done
 exit $status

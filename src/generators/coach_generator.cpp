@@ -1111,7 +1111,8 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters,
           for (std::size_t t = 0; t < types.size(); ++t) visit(types[t], nodes[t]);
         }
       };
-      for (const auto& [group, surfaces] : geometry.surfaces()) {
+      for (const auto& [group_name, surfaces] : geometry.surfaces()) {
+        const auto& group = group_name;  // a structured binding cannot be captured (C++17)
         std::vector<int> entities;
         for (const auto& surface : surfaces) entities.push_back(surface.tag);
         double area = 0.0;

@@ -209,6 +209,11 @@ TEST(HostileYaml, InfiniteSpringStiffness) {
                        {"model.yaml:9", "stiffness", "finite"});
 }
 
+TEST(HostileYaml, InfiniteRotationalSpringStiffness) {
+  expect_yaml_rejected("krz_inf", "1e4, 1e4, 1e4]", "1e4, 1e4, .inf]",
+                       {"model.yaml:9", "stiffness", "finite"});
+}
+
 TEST(HostileYaml, NanSpringStiffness) {
   expect_yaml_rejected("k_nan", "1e4, 1e4, 1e4]", "1e4, 1e4, .nan]",
                        {"model.yaml:9", "stiffness", "finite"});
@@ -252,6 +257,14 @@ TEST(HostileYaml, DuplicateKey) {
   expect_yaml_rejected("duplicate", "analysis: {fmax: 10}\n",
                        "analysis: {fmax: 10}\nmesh: other.msh\n",
                        {"model.yaml:11", "'mesh'", "twice"});
+}
+
+TEST(HostileYaml, PointMassAttachedToNothing) {
+  // The mass at [10, 0, -0.5] is 0.5 m from every node: a node of its own, tied only by 'mount'.
+  expect_yaml_rejected("mass_free",
+                       "springs:\n  - {name: mount, from: box, to: {node: 11}, "
+                       "stiffness: [1e6, 1e6, 1e6, 1e4, 1e4, 1e4]}\n",
+                       "", {"model.yaml", "point mass 'box'", "no element, spring"});
 }
 
 // --- .msh: checked before libgmsh reads it ------------------------------------------------------
@@ -335,6 +348,27 @@ TEST(HostileBdf, IncludeOfADevice) {
   expect_rejected(dir, "solve DIR/deck.bdf --out DIR/out -q", {"/dev/zero", "not a regular file"});
 }
 
+TEST(HostileBdf, PointMassAttachedToNothing) {
+  const std::string dir =
+      deck_case("bdf_mass_free", "ENDDATA", "GRID,4,,5.,0.,0.\nCONM2,10,4,,100.\nENDDATA");
+  expect_rejected(dir, "solve DIR/deck.bdf --out DIR/out -q",
+                  {"deck.bdf", "point mass 'CONM2 10'", "node 4", "no element, spring"});
+}
+
+TEST(HostileBdf, ASingleFreeMassIsAModel) {
+  // One free point mass: three rigid translations (its rotations move no mass), no elastic mode.
+  const std::string dir = fresh_directory("hostile_bdf_lone_mass");
+  write_text(dir + "/deck.bdf",
+             "SOL 103\nCEND\nMETHOD = 1\nBEGIN BULK\nEIGRL,1,,100.\nGRID,4,,5.,0.,0.\n"
+             "CONM2,10,4,,100.\nENDDATA\n");
+  const CliRun run = run_carbody("solve " + dir + "/deck.bdf --out " + dir + "/out -q");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream json(dir + "/out/summary.json");
+  std::stringstream text;
+  text << json.rdbuf();
+  EXPECT_NE(text.str().find("\"expected\": 3"), std::string::npos) << text.str();
+}
+
 TEST(HostileBdf, NonUtf8ByteInAnUnknownCard) {
   const std::string dir = deck_case("bdf_latin1", "ENDDATA", "FOO\xe9,1,2\nENDDATA");
   expect_solved_with_complete_summary(dir, "deck.bdf");
@@ -360,6 +394,15 @@ TEST(HostileInp, NodeIdBeyond64Bits) {
 TEST(HostileInp, IncludeOfADevice) {
   const std::string dir = inp_case("inp_dev_zero", "*STEP\n", "*INCLUDE, INPUT=/dev/zero\n*STEP\n");
   expect_rejected(dir, "solve DIR/deck.inp --out DIR/out -q", {"/dev/zero", "not a regular file"});
+}
+
+TEST(HostileInp, PointMassAttachedToNothing) {
+  const std::string dir = inp_case(
+      "inp_mass_free", "3, 2, 0, 0\n*ELEMENT, TYPE=SPRINGA",
+      "3, 2, 0, 0\n4, 5, 0, 0\n"
+      "*ELEMENT, TYPE=MASS, ELSET=FREE\n13, 4\n*MASS, ELSET=FREE\n1.\n*ELEMENT, TYPE=SPRINGA");
+  expect_rejected(dir, "solve DIR/deck.inp --out DIR/out -q",
+                  {"deck.inp", "point mass 'MASS 13'", "node 4", "no element, spring"});
 }
 
 TEST(HostileInp, NonUtf8ByteInAnUnknownKeyword) {
