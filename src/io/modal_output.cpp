@@ -51,7 +51,9 @@ void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
   });
 }
 
-void write_summary_json(const std::string& path, const SolveOutcome& o) {
+namespace {
+
+nlohmann::json summary_json(const SolveOutcome& o) {
   using nlohmann::json;
   json j;
   j["model_file"] = o.model_file;
@@ -148,7 +150,17 @@ void write_summary_json(const std::string& path, const SolveOutcome& o) {
   j["timings"] = timings;
   j["warnings"] = o.warnings;
   j["reader_notes"] = o.reader_notes;
-  write_json_file(path, j);
+  return j;
+}
+
+}  // namespace
+
+void write_summary_json(const std::string& path, const SolveOutcome& outcome) {
+  write_json_file(path, summary_json(outcome));
+}
+
+std::string summary_json_text(const SolveOutcome& outcome) {
+  return json_text(summary_json(outcome));
 }
 
 void print_mode_table(std::ostream& out, const SolveOutcome& o) {

@@ -196,6 +196,19 @@ int run_quality(const QualityOptions& options) {
   return 0;
 }
 
+void write_solve_outputs(const std::string& out_dir, const Model& model,
+                         const quality::QualityReport& quality_report, SolveOutcome& outcome) {
+  Stopwatch clock;
+  prepare_output_directory(out_dir);
+  const std::filesystem::path dir(out_dir);
+  write_modes_csv((dir / "modes.csv").string(), outcome);
+  quality::write_quality_json(quality_report, (dir / "quality.json").string());
+  write_mode_files(out_dir, model, outcome, &quality_report);
+  write_uff_modes((dir / "modes.unv").string(), model, outcome);
+  outcome.timings.emplace_back("output", clock.lap());
+  write_summary_json((dir / "summary.json").string(), outcome);
+}
+
 int run_solve(const SolveOptions& options) {
   const bool verbose = !options.quiet;
   Stopwatch clock;
@@ -232,17 +245,8 @@ int run_solve(const SolveOptions& options) {
   outcome.timings.insert(outcome.timings.begin(), {"quality", quality_seconds});
   outcome.timings.insert(outcome.timings.begin(), {"read", read_seconds});
   clock.lap();
-  if (!options.out_dir.empty()) {
-    prepare_output_directory(options.out_dir);
-    write_modes_csv((std::filesystem::path(options.out_dir) / "modes.csv").string(), outcome);
-    quality::write_quality_json(quality_report,
-                                (std::filesystem::path(options.out_dir) / "quality.json").string());
-    write_mode_files(options.out_dir, model, outcome, &quality_report);
-    write_uff_modes((std::filesystem::path(options.out_dir) / "modes.unv").string(), model,
-                    outcome);
-    outcome.timings.emplace_back("output", clock.lap());
-    write_summary_json((std::filesystem::path(options.out_dir) / "summary.json").string(), outcome);
-  }
+  if (!options.out_dir.empty())
+    write_solve_outputs(options.out_dir, model, quality_report, outcome);
   if (verbose) print_mode_table(std::cout, outcome);
   if (!outcome.ok()) std::cerr << "carbody: " << outcome.status << ": " << outcome.message << "\n";
   return outcome.ok() ? 0 : 3;

@@ -44,7 +44,11 @@ struct SolveOutcome {
 double frequency_hz(double omega2);
 
 void write_modes_csv(const std::string& path, const SolveOutcome& outcome);
+/// DIR/summary.json: status, the request as read and as solved, the certificate (Sturm counts at
+/// each certificate point), residuals, rigid-mode check, mass properties, labels, timings.
 void write_summary_json(const std::string& path, const SolveOutcome& outcome);
+/// The JSON text write_summary_json writes (for the Python bindings' certificate).
+std::string summary_json_text(const SolveOutcome& outcome);
 void print_mode_table(std::ostream& out, const SolveOutcome& outcome);
 
 }  // namespace carbody

@@ -110,6 +110,15 @@ struct FeDvaReport {
 /// no target mode, or a solve fails (the solver status is named).
 FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings);
 
+/// The FE route's settings from the options of `carbody dva` (mode, direction, quiet); throws
+/// InputError for a negative mode or a direction other than x, y, z.
+FeDvaSettings fe_dva_settings(const DvaOptions& options);
+
+/// The text of DIR/dva.json for a report: input, bare mass, the target mode (`direction` is the
+/// mount axis as given: x, y or z), per item the design and its branches, the rigid items, and per
+/// configuration the status and the modes (frequency, label, MAC against the target).
+std::string fe_dva_json_text(const FeDvaReport& report, const std::string& direction);
+
 /// `carbody dva MODEL --out DIR`: prints the report; writes DIR/dva.csv (the analytic route's
 /// columns; position = x − body_origin_x, mass_ratio = m / bare mass, shape_value = φ with its sign
 /// [1/√kg]), DIR/dva_modes.csv (configuration,mode,frequency_hz,label,mac_target), DIR/dva.json
