@@ -3,7 +3,8 @@
 # finding fatal) and libFuzzer coverage instrumentation, in build-asan/; the whole unit +
 # regression suite runs there, then (SECONDS > 0) every fuzz target for SECONDS each
 # (tools/run-fuzz.sh). One build serves both: the test binaries ignore the coverage hooks.
-# Fails on any sanitizer report, test failure or fuzz finding.
+# Fails on any sanitizer report, test failure or fuzz finding. Not in it: the Python module (an
+# instrumented extension needs the ASan runtime preloaded into an uninstrumented python3).
 #   tools/run-sanitizers.sh [SECONDS per fuzz target (20; 0 = no fuzzing)]
 # Third-party findings are suppressed, each argued, in tools/sanitizer/ (lsan.supp, ubsan.supp).
 set -euo pipefail
@@ -14,7 +15,7 @@ build=build-asan
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DCARBODY_SANITIZE=ON -DCARBODY_FUZZ=ON >/dev/null
+  -DCARBODY_SANITIZE=ON -DCARBODY_FUZZ=ON -DCARBODY_BUILD_PYTHON=OFF >/dev/null
 start=$(date +%s)
 cmake --build "$build" -j"$(nproc)"
 echo "run-sanitizers: build $(($(date +%s) - start)) s"

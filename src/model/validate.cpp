@@ -74,51 +74,6 @@ void check_nodes(const Mesh& mesh, std::vector<std::string>& problems) {
     problems.push_back("... and " + std::to_string(bad - kMaxListed) + " more bad nodes");
 }
 
-/// Point masses on a node that nothing with stiffness reaches (no shell or beam element, spring,
-/// rigid link or support): each would be a free body of its own, three or six extra zero modes
-/// beside the structure's rigid modes. Allowed only when the model is that one node (a single
-/// free mass, three rigid translations).
-void check_attached_masses(const Model& model, std::vector<std::string>& problems) {
-  std::vector<bool> attached(model.mesh.n_nodes(), false);
-  bool any_stiffness = false;
-  const auto attach = [&](int node) {
-    if (node >= 0 && node < model.mesh.n_nodes()) attached[node] = true;
-    any_stiffness = true;
-  };
-  for (const auto& shell : model.shells) {
-    if (shell.group >= 0)
-      for (int n : model.mesh.groups()[shell.group].nodes) attach(n);
-  }
-  for (const auto& beam : model.beams) {
-    if (beam.group >= 0)
-      for (int n : model.mesh.groups()[beam.group].nodes) attach(n);
-  }
-  for (const auto& spring : model.springs) {
-    attach(spring.node_a);
-    if (spring.node_b != kGround) attach(spring.node_b);
-  }
-  for (const auto& link : model.rigid_links) {
-    attach(link.master);
-    for (int n : link.nodes) attach(n);
-  }
-  for (const auto& support : model.supports) {
-    for (int n : support.nodes) attach(n);
-  }
-  std::set<int> free_nodes;
-  for (const auto& mass : model.point_masses) {
-    if (mass.node >= 0 && mass.node < model.mesh.n_nodes() && !attached[mass.node])
-      free_nodes.insert(mass.node);
-  }
-  if (free_nodes.empty() || (!any_stiffness && free_nodes.size() == 1)) return;
-  for (const auto& mass : model.point_masses) {
-    if (!free_nodes.count(mass.node)) continue;
-    problems.push_back("point mass '" + mass.name + "' is on node " +
-                       std::to_string(model.mesh.node_id(mass.node)) +
-                       ", which no element, spring, rigid link or support connects: a free body "
-                       "(attach it with a spring or rigid link, or put it on a structural node)");
-  }
-}
-
 }  // namespace
 
 void validate(const Model& model) {
@@ -221,7 +176,6 @@ void validate(const Model& model) {
     check("analysis: shift_fraction", Quantity::Fraction, a.shift_fraction, problems);
   check("analysis: node_tolerance", Quantity::Tolerance, a.node_tolerance, problems);
   check_nodes(model.mesh, problems);
-  check_attached_masses(model, problems);
   if (model.shells.empty() && model.beams.empty() && model.point_masses.empty()) {
     problems.push_back("model has no shells, beams or point masses");
   } else {

@@ -62,11 +62,18 @@ RigidModeCheck check_rigid_modes(const SparseMatrix& K, const SparseMatrix& M,
     W.col(k) =
         mass_eig.eigenvectors().col(moving[k]) / std::sqrt(mass_eig.eigenvalues()(moving[k]));
   }
-  const Eigen::VectorXd rigid_omega2 = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
-                                           W.transpose() * rigid_k * W, Eigen::EigenvaluesOnly)
-                                           .eigenvalues();
-  for (int k = 0; k < rigid_omega2.size(); ++k)
-    check.expected += rigid_omega2(k) < threshold_omega2 ? 1 : 0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> rigid_eig(W.transpose() * rigid_k * W);
+  const Eigen::VectorXd& rigid_omega2 = rigid_eig.eigenvalues();
+  // The free rigid motions (those the model's constraints leave at zero frequency), as
+  // coefficients of rigid_fields, M-orthonormal: free_rigid(:, k) = W·v_k.
+  std::vector<int> free_motions;
+  for (int k = 0; k < rigid_omega2.size(); ++k) {
+    if (rigid_omega2(k) < threshold_omega2) free_motions.push_back(k);
+  }
+  check.expected = static_cast<int>(free_motions.size());
+  Eigen::MatrixXd free_rigid(6, free_motions.size());
+  for (std::size_t k = 0; k < free_motions.size(); ++k)
+    free_rigid.col(k) = W * rigid_eig.eigenvectors().col(free_motions[k]);
   std::vector<int> near_zero;
   for (int i = 0; i < result.n_modes(); ++i) {
     if (result.omega2(i) < threshold_omega2) near_zero.push_back(i);
@@ -75,14 +82,14 @@ RigidModeCheck check_rigid_modes(const SparseMatrix& K, const SparseMatrix& M,
   check.ok = check.found == check.expected;
   std::ostringstream diagnosis;
   if (check.found > check.expected) {
-    // Project the rigid fields out of the near-zero modes (M inner product) and name the DOFs
-    // that carry the remaining motion.
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> rigid_m_inverse(rigid_m);
+    // Project the free rigid motions out of the near-zero modes (M inner product; a motion the
+    // constraints hold is no explanation of a zero mode) and name the DOFs that carry the rest.
+    const Eigen::MatrixXd free_fields = rigid_fields * free_rigid;
+    const Eigen::MatrixXd free_MR = MR * free_rigid;
     Eigen::VectorXd motion = Eigen::VectorXd::Zero(dofs.n_equations());
     for (int i : near_zero) {
       const Eigen::VectorXd phi = result.modes.col(i);
-      const Eigen::VectorXd elastic =
-          phi - rigid_fields * rigid_m_inverse.solve(MR.transpose() * phi);
+      const Eigen::VectorXd elastic = phi - free_fields * (free_MR.transpose() * phi);
       motion =
           motion.cwiseMax(elastic.cwiseAbs() / std::max(elastic.cwiseAbs().maxCoeff(), 1e-300));
     }

@@ -160,13 +160,17 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs,
   // Slices along x, side walls, roof and floor.
   const int n_sections = std::max(1, options.n_sections);
   const double length = std::max(body_high.x() - body_low.x(), 1e-12);
+  // The slice of a point at x, clamped to [0, n_sections - 1] before the conversion to int (with
+  // no body, body_low is +1e300 and the quotient −inf, which no int holds).
+  const auto slice_of = [&](double x) {
+    return static_cast<int>(
+        std::clamp((x - body_low.x()) / length * n_sections, 0.0, n_sections - 1.0));
+  };
   std::vector<std::vector<int>> slices(n_sections);
   std::vector<Vec3> slice_center(n_sections, Vec3::Zero());
   std::vector<double> slice_mass(n_sections, 0.0);
   for (int n : body) {
-    const int s =
-        std::min(n_sections - 1,
-                 static_cast<int>((mesh.coordinates(n).x() - body_low.x()) / length * n_sections));
+    const int s = slice_of(mesh.coordinates(n).x());
     slices[s].push_back(n);
     slice_center[s] += node_mass[n] * mesh.coordinates(n);
     slice_mass[s] += node_mass[n];
@@ -301,8 +305,7 @@ std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs,
     for (std::size_t k = 0; k < model.point_masses.size(); ++k) {
       const PointMass& item = model.point_masses[k];
       const Vec3& cg = mesh.coordinates(item.node);
-      const int s = std::clamp(static_cast<int>((cg.x() - body_low.x()) / length * n_sections), 0,
-                               n_sections - 1);
+      const int s = slice_of(cg.x());
       const Vec3 ride = slices[s].empty()
                             ? Vec3::Zero()
                             : Vec3(rigid_rows(cg - slice_center[s]) * slice_motion[s]);

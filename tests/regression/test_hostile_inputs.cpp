@@ -259,14 +259,6 @@ TEST(HostileYaml, DuplicateKey) {
                        {"model.yaml:11", "'mesh'", "twice"});
 }
 
-TEST(HostileYaml, PointMassAttachedToNothing) {
-  // The mass at [10, 0, -0.5] is 0.5 m from every node: a node of its own, tied only by 'mount'.
-  expect_yaml_rejected("mass_free",
-                       "springs:\n  - {name: mount, from: box, to: {node: 11}, "
-                       "stiffness: [1e6, 1e6, 1e6, 1e4, 1e4, 1e4]}\n",
-                       "", {"model.yaml", "point mass 'box'", "no element, spring"});
-}
-
 // --- .msh: checked before libgmsh reads it ------------------------------------------------------
 
 TEST(HostileMsh, TagCountDoesNotMatchTheTags) {
@@ -348,27 +340,6 @@ TEST(HostileBdf, IncludeOfADevice) {
   expect_rejected(dir, "solve DIR/deck.bdf --out DIR/out -q", {"/dev/zero", "not a regular file"});
 }
 
-TEST(HostileBdf, PointMassAttachedToNothing) {
-  const std::string dir =
-      deck_case("bdf_mass_free", "ENDDATA", "GRID,4,,5.,0.,0.\nCONM2,10,4,,100.\nENDDATA");
-  expect_rejected(dir, "solve DIR/deck.bdf --out DIR/out -q",
-                  {"deck.bdf", "point mass 'CONM2 10'", "node 4", "no element, spring"});
-}
-
-TEST(HostileBdf, ASingleFreeMassIsAModel) {
-  // One free point mass: three rigid translations (its rotations move no mass), no elastic mode.
-  const std::string dir = fresh_directory("hostile_bdf_lone_mass");
-  write_text(dir + "/deck.bdf",
-             "SOL 103\nCEND\nMETHOD = 1\nBEGIN BULK\nEIGRL,1,,100.\nGRID,4,,5.,0.,0.\n"
-             "CONM2,10,4,,100.\nENDDATA\n");
-  const CliRun run = run_carbody("solve " + dir + "/deck.bdf --out " + dir + "/out -q");
-  EXPECT_EQ(run.exit_code, 0) << run.output;
-  std::ifstream json(dir + "/out/summary.json");
-  std::stringstream text;
-  text << json.rdbuf();
-  EXPECT_NE(text.str().find("\"expected\": 3"), std::string::npos) << text.str();
-}
-
 TEST(HostileBdf, NonUtf8ByteInAnUnknownCard) {
   const std::string dir = deck_case("bdf_latin1", "ENDDATA", "FOO\xe9,1,2\nENDDATA");
   expect_solved_with_complete_summary(dir, "deck.bdf");
@@ -394,15 +365,6 @@ TEST(HostileInp, NodeIdBeyond64Bits) {
 TEST(HostileInp, IncludeOfADevice) {
   const std::string dir = inp_case("inp_dev_zero", "*STEP\n", "*INCLUDE, INPUT=/dev/zero\n*STEP\n");
   expect_rejected(dir, "solve DIR/deck.inp --out DIR/out -q", {"/dev/zero", "not a regular file"});
-}
-
-TEST(HostileInp, PointMassAttachedToNothing) {
-  const std::string dir = inp_case(
-      "inp_mass_free", "3, 2, 0, 0\n*ELEMENT, TYPE=SPRINGA",
-      "3, 2, 0, 0\n4, 5, 0, 0\n"
-      "*ELEMENT, TYPE=MASS, ELSET=FREE\n13, 4\n*MASS, ELSET=FREE\n1.\n*ELEMENT, TYPE=SPRINGA");
-  expect_rejected(dir, "solve DIR/deck.inp --out DIR/out -q",
-                  {"deck.inp", "point mass 'MASS 13'", "node 4", "no element, spring"});
 }
 
 TEST(HostileInp, NonUtf8ByteInAnUnknownKeyword) {
@@ -442,6 +404,71 @@ TEST(HostileDva, UnknownStudyItemWritesNothing) {
                   "dva " + source("meshes/examples/vehicle/vehicle.yaml") +
                       " --study --study-item E99 --out DIR/out -q",
                   {"--study-item", "E99"});
+}
+
+// --- a point mass attached to nothing: the same in every reader ----------------------------------
+// Its node's translations are zero-frequency modes no rigid motion of the model explains: status
+// rigid_mode_mismatch (exit 3, as in SpringMass.FloatingMassIsReportedAsAMechanism), the
+// diagnosis naming that node. A model that is one free mass has its three rigid translations.
+
+/// Exit 3, rigid_mode_mismatch, the diagnosis naming `node` first.
+void expect_mechanism_at(const std::string& input, const std::string& node) {
+  const CliRun run = run_carbody("solve " + input + " --out " +
+                                 fs::path(input).parent_path().string() + "/out -q");
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_NE(run.output.find("rigid_mode_mismatch"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the DOFs moving most are " + node), std::string::npos) << run.output;
+}
+
+TEST(FloatingMass, YamlBesideAGroundedBeam) {
+  // kModel without its spring, the beam clamped at node 1: the mass at [10, 0, -0.5] is a node of
+  // its own (22).
+  const std::string dir = yaml_case(
+      "mass_free_yaml",
+      "springs:\n  - {name: mount, from: box, to: {node: 11}, stiffness: [1e6, 1e6, 1e6, 1e4, "
+      "1e4, 1e4]}\n",
+      "boundary:\n  - {name: clamp, nodes: [{node: 1}], fix: all}\n");
+  expect_mechanism_at(dir + "/model.yaml", "node 22 u");
+}
+
+TEST(FloatingMass, BdfBesideAGroundedBeam) {
+  const std::string dir =
+      deck_case("mass_free_bdf", "ENDDATA", "GRID,4,,5.,0.,0.\nCONM2,10,4,,100.\nENDDATA");
+  expect_mechanism_at(dir + "/deck.bdf", "node 4 u");
+}
+
+TEST(FloatingMass, InpBesideAGroundedChain) {
+  const std::string dir = inp_case("mass_free_inp", "3, 2, 0, 0\n*ELEMENT, TYPE=SPRINGA",
+                                   "3, 2, 0, 0\n4, 5, 0, 0\n*ELEMENT, TYPE=MASS, ELSET=FREE\n13, "
+                                   "4\n*MASS, ELSET=FREE\n1.\n*ELEMENT, TYPE=SPRINGA");
+  expect_mechanism_at(dir + "/deck.inp", "node 4 u");
+}
+
+TEST(FloatingMass, BdfAloneIsAModel) {
+  // One free point mass: three rigid translations (its rotations move no mass), no elastic mode.
+  const std::string dir = fresh_directory("hostile_bdf_lone_mass");
+  write_text(dir + "/deck.bdf",
+             "SOL 103\nCEND\nMETHOD = 1\nBEGIN BULK\nEIGRL,1,,100.\nGRID,4,,5.,0.,0.\n"
+             "CONM2,10,4,,100.\nENDDATA\n");
+  const CliRun run = run_carbody("solve " + dir + "/deck.bdf --out " + dir + "/out -q");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream json(dir + "/out/summary.json");
+  std::stringstream text;
+  text << json.rdbuf();
+  EXPECT_NE(text.str().find("\"expected\": 3"), std::string::npos) << text.str();
+}
+
+TEST(FloatingMass, YamlAloneIsAModel) {
+  const std::string dir = fresh_directory("hostile_yaml_lone_mass");
+  write_text(
+      dir + "/model.yaml",
+      "point_masses:\n  - {name: m, position: [5, 0, 0], mass: 100}\nanalysis: {fmax: 100}\n");
+  const CliRun run = run_carbody("solve " + dir + "/model.yaml --out " + dir + "/out -q");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream json(dir + "/out/summary.json");
+  std::stringstream text;
+  text << json.rdbuf();
+  EXPECT_NE(text.str().find("\"expected\": 3"), std::string::npos) << text.str();
 }
 
 // --- the environment: one exit code (2) with the path, in every subcommand -----------------------

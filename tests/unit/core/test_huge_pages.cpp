@@ -9,6 +9,15 @@
 #include <sstream>
 #include <string>
 
+// The sanitizer build (gcc: __SANITIZE_ADDRESS__, clang: __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define CARBODY_TEST_UNDER_ASAN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CARBODY_TEST_UNDER_ASAN
+#endif
+#endif
+
 namespace carbody {
 namespace {
 
@@ -39,6 +48,9 @@ TEST(HugePages, TheProcessRunsWithTheMallocTunable) {
 }
 
 TEST(HugePages, ALargeAllocationIsBackedByHugePages) {
+#ifdef CARBODY_TEST_UNDER_ASAN
+  GTEST_SKIP() << "AddressSanitizer's allocator replaces glibc malloc and its tunables";
+#endif
   const std::string mode = transparent_hugepage_mode();
   if (mode.empty() || mode.find("[never]") != std::string::npos)
     GTEST_SKIP() << "transparent huge pages are off on this kernel: " << mode;
