@@ -29,9 +29,17 @@ set(CARBODY_PYTHON_INSTALL_DIR
 install(TARGETS carbody_python LIBRARY DESTINATION ${CARBODY_PYTHON_INSTALL_DIR})
 
 if(CARBODY_BUILD_TESTS)
-  add_test(NAME python_bindings
-           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
-                   /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_carbody.py
-                   --carbody $<TARGET_FILE:carbody>)
-  set_tests_properties(python_bindings PROPERTIES LABELS regression)
+  # One ctest entry per test method (python_test_...), so that they run in parallel and each stays
+  # short; the names are read from the file, which re-runs the configuration when it changes.
+  set(CARBODY_PYTHON_TEST_FILE ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_carbody.py)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CARBODY_PYTHON_TEST_FILE})
+  file(STRINGS ${CARBODY_PYTHON_TEST_FILE} CARBODY_PYTHON_TEST_LINES REGEX "^    def test_[a-z0-9_]+\\(")
+  foreach(line IN LISTS CARBODY_PYTHON_TEST_LINES)
+    string(REGEX REPLACE "^    def (test_[a-z0-9_]+)\\(.*" "\\1" name "${line}")
+    add_test(NAME python_${name}
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                     ${Python3_EXECUTABLE} ${CARBODY_PYTHON_TEST_FILE}
+                     --carbody $<TARGET_FILE:carbody> Bindings.${name})
+    set_tests_properties(python_${name} PROPERTIES LABELS regression)
+  endforeach()
 endif()
