@@ -129,4 +129,33 @@ TEST(DeckRequest, SolvingTheExportOfAModelReproducesItsModesWithNoOption) {
   }
 }
 
+TEST(DeckRequest, TheRigidModesOfAFreePlateAreTheSixRigidBodyMotionsWithTheirFullMass) {
+  // The 0.6 × 0.3 m, 5 mm steel plate: m = ρ t a b; inertias about its centre (principal axes x,
+  // y, z by symmetry) m (b² + t²)/12, m (a² + t²)/12 (the solid plate's: the shells' rotary
+  // inertia ρ t³/12 per area is the t² term) and m (a² + b²)/12 + m t²/12 about z (the shell
+  // model's rotary inertia is isotropic, shell_drilling.hpp, so the drilling rotation carries it
+  // too: 5.6e-5 above the solid plate's value).
+  const double a = 0.6, b = 0.3, t = 0.005, m = 7850.0 * t * a * b;
+  const double reference[6] = {m,
+                               m,
+                               m,
+                               m * (b * b + t * t) / 12.0,
+                               m * (a * a + t * t) / 12.0,
+                               m * (a * a + b * b + t * t) / 12.0};
+  const SolveOutcome o =
+      solve_model(read_model(write_deck("rigid", plate_deck("EIGRL,1,,,8", false))), false);
+  ASSERT_TRUE(o.ok()) << o.message;
+  ASSERT_EQ(o.rigid.found, 6);
+  const char* names[6] = {"longitudinal", "sway", "bounce", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(names[i]);
+    EXPECT_EQ(o.labels[i].label, std::string("rigid: ") + names[i]);
+    for (int j = 0; j < 6; ++j) {
+      const double expected = i == j ? reference[j] : 0.0;
+      EXPECT_NEAR(o.participation.effective_mass(i, j), expected, 1e-7 * reference[j])
+          << "direction " << j;
+    }
+  }
+}
+
 }  // namespace
