@@ -74,7 +74,7 @@ for target in "${targets[@]}"; do
   units=$(find "$corpus" -type f | wc -l)
   if [ "$rc" -ne 0 ]; then
     echo "run-fuzz: $target: FAILED (exit $rc) after $runs executions; input in $findings/, log $log"
-    grep -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | head -5
+    grep -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | head -5 || true
     status=1
   else
     echo "run-fuzz: $target: $runs executions in $seconds s, $edges edges, corpus $units inputs, no finding (log $log)"
