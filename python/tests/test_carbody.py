@@ -4,11 +4,11 @@
 (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1: beta_n L = 4.73004074,
 7.85320462; mode shape at mid-span Y(L/2) = 1.21633 for int Y^2 = L), a mass on a grounded
 spring (f = sqrt(k/m)/2pi, effective mass = m, shape 1/sqrt(m)), Kirchhoff plate bending
-(frequencies proportional to the thickness), Den Hartog's absorber (f_opt = f/(1+mu),
-zeta_opt = sqrt(3 mu / (8 (1+mu)^3))); the CLI on the same model for consistency (same
+(frequencies proportional to the thickness), a spring-mass deck in SI and in mm-t-s, Den Hartog's
+absorber (f_opt = f/(1+mu), zeta_opt = sqrt(3 mu / (8 (1+mu)^3))); the CLI on the same model for consistency (same
 frequencies, same quality.json, same error messages and exit codes).
 
-    PYTHONPATH=build/python python3 python/tests/test_carbody.py --carbody build/carbody
+    PYTHONPATH=build/python /usr/bin/python3 python/tests/test_carbody.py --carbody build/carbody
 """
 import argparse
 import json
@@ -119,6 +119,26 @@ class Bindings(unittest.TestCase):
         self.assertEqual(request.f_high_hz, 10.0)
         self.assertIsNone(request.n_modes)
         self.assertEqual(request.source_kind, "yaml")
+
+    def test_deck_in_millimetres(self):
+        # A CalculiX deck: a 2.5 kg mass on a 40 kN/m axial spring (other DOFs fixed), once in SI
+        # and once in mm-t-s (40 N/mm, 2.5e-3 t, mm): f = sqrt(k/m)/2pi = 20.13 Hz both times.
+        deck = ("*NODE\n1, 0, 0, 0\n2, {x}, 0, 0\n*ELEMENT, TYPE=SPRINGA, ELSET=K\n1, 1, 2\n"
+                "*ELEMENT, TYPE=MASS, ELSET=M\n2, 2\n*SPRING, ELSET=K\n\n{k}\n*MASS, ELSET=M\n"
+                "{m}\n*BOUNDARY\n1, 1, 6\n2, 2, 6\n*STEP\n*FREQUENCY\n1\n*END STEP\n")
+        expected = math.sqrt(4e4 / 2.5) / (2 * math.pi)
+        for name, units, values in (("si.inp", "SI", dict(x=1, k=4e4, m=2.5)),
+                                    ("mm.inp", "mm-t-s", dict(x=1000, k=40, m=2.5e-3))):
+            model = carbody.load_model(self.write_yaml(name, deck.format(**values)), units=units)
+            self.assertEqual(model.input_units, units)
+            np.testing.assert_allclose(model.coordinates[1], [1, 0, 0], rtol=1e-12)
+            self.assertEqual(model.request.n_modes, 1)
+            self.assertEqual(model.request.source_kind, "deck")
+            solution = carbody.solve(model)
+            np.testing.assert_allclose(solution.frequencies, [expected], rtol=1e-9)
+            self.assertAlmostEqual(solution.mass_properties["mass"], 2.5, delta=1e-12)
+        with self.assertRaises(carbody.InputError):
+            carbody.load_model(self.beam, units="mm-t-s")  # YAML models are SI
 
     def test_free_free_beam_against_euler_bernoulli(self):
         model = carbody.load_model(self.beam)
