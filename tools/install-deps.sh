@@ -14,6 +14,9 @@ packages=(
   python3-numpy python3-matplotlib python3-vtk9 xvfb xauth
   python3-dev pybind11-dev python3-pybind11
   clang-format
+  # the checking build (tools/run-sanitizers.sh, tools/run-fuzz.sh): clang with the ASan, UBSan
+  # and libFuzzer runtimes; llvm-symbolizer for the sanitizers' stack traces
+  clang-14 libclang-rt-14-dev llvm-14
 )
 missing=()
 for p in "${packages[@]}"; do
