@@ -29,9 +29,9 @@ ParticipationTable participation(const SparseMatrix& M, const Eigen::MatrixXd& m
 /// Rigid-mode check. Expected: the number of rigid-body motions the supports and springs leave
 /// unrestrained, i.e. generalised eigenvalues of (RᵀKR, RᵀMR) below the threshold, that the
 /// result's request includes (none for a band starting above 0 Hz; at most its mode count or cap).
-/// Found: computed modes below the threshold. When found > expected, the extra near-zero modes are mechanisms:
-/// their non-rigid part (rigid fields projected out in the M inner product) is scanned for the
-/// DOFs that move most, named in `diagnosis`.
+/// Found: computed modes below the threshold. When found > expected, the extra near-zero modes are
+/// mechanisms: their non-rigid part (rigid fields projected out in the M inner product) is scanned
+/// for the DOFs that move most, named in `diagnosis`.
 struct RigidModeCheck {
   int expected = 0;
   int found = 0;
