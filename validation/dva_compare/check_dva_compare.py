@@ -93,26 +93,24 @@ def main():
               f"| {float(p['frequency_change_percent']):+.2f} | {float(p['mac']):.3f} | {flags} |")
     # The bending branches: the tuned model's modes labelled "vertical bending" (the bending mode
     # coupled with the items, in and out of phase), with their MAC against the body's own bending.
-    labels_a = [e["label"] for e in json.load(open(os.path.join(d["before"], "summary.json")))["labels"]]
+    before = json.load(open(os.path.join(d["before"], "summary.json")))
     after = json.load(open(os.path.join(d["after"], "summary.json")))
-    bending_a = next(i for i, label in enumerate(labels_a) if label == "1st vertical bending")
+    bending_a = next(i for i, e in enumerate(before["labels"]) if e["label"] == "1st vertical bending")
     mac_row = next(r for r in read_rows(os.path.join(d["compare"], "mac.csv"))
                    if int(r["mode_a"]) == bending_a + 1)
-    f_a = float(read_rows(os.path.join(d["before"], "modes.csv"))[bending_a]["frequency_hz"])
+    f_a = before["frequencies_hz"][bending_a]
     print(f"\nbending branches: 'after' modes labelled vertical bending, against 'before' mode "
           f"{bending_a + 1} (1st vertical bending, {f_a:.3f} Hz)\n")
     print("| after mode | label | f [Hz] | change [%] | MAC |")
     print("|---:|---|---:|---:|---:|")
-    branches = 0
     for j, (f, entry) in enumerate(zip(after["frequencies_hz"], after["labels"])):
         if "vertical bending" not in entry["label"]:
             continue
-        branches += 1
         print(f"| {j + 1} | {entry['label']} ({entry['fraction']:.2f}) | {f:.3f} "
               f"| {100.0 * (f - f_a) / f_a:+.2f} | {float(mac_row['b' + str(j + 1)]):.3f} |")
     paired = next((p for p in pairs if int(p["mode_a"]) == bending_a + 1), None)
     bending_ok = (summary["mac_weighting"] == "mass" and paired is not None and
-                  "vertical bending" in paired["label_b"] and branches >= 1)
+                  "vertical bending" in paired["label_b"])
     ok &= bending_ok
     print(f"\nthe 1st vertical bending pairs with 'after' mode "
           f"{paired['mode_b'] if paired else '-'} (mass-weighted MAC "
