@@ -64,6 +64,7 @@ find_package(BLAS REQUIRED)  # OpenBLAS as the active libblas.so.3 (tools/instal
 add_library(carbody_core
   src/core/atomic_file.cpp
   src/core/dense_blas.cpp
+  src/core/file_system.cpp
   src/core/huge_pages.cpp
   src/core/modal_request.cpp
   src/core/limits.cpp

@@ -5,18 +5,23 @@
 # (tools/run-fuzz.sh). One build serves both: the test binaries ignore the coverage hooks.
 # Fails on any sanitizer report, test failure or fuzz finding. Not in it: the Python module (an
 # instrumented extension needs the ASan runtime preloaded into an uninstrumented python3).
-#   tools/run-sanitizers.sh [--fuzz-only] [SECONDS per fuzz target (20; 0 = no fuzzing)]
+#   tools/run-sanitizers.sh [--fuzz-only] [--seed SEED] [SECONDS per fuzz target (20; 0 = none)]
 # --fuzz-only builds just the fuzz targets (the readers' libraries) and skips the suite: what CI
 # runs, to stay within its time budget (the whole instrumented suite is ~35 CPU-min of build and
 # ~8 min of tests on 2 cores: run it by hand before a release, validation/README.md).
+# --seed fixes libFuzzer's random seed (tools/run-fuzz.sh -s), as CI does.
 # Third-party findings are suppressed, each argued, in tools/sanitizer/ (lsan.supp, ubsan.supp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_only=0
-if [ "${1:-}" = --fuzz-only ]; then
-  fuzz_only=1
-  shift
-fi
+seed=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --fuzz-only) fuzz_only=1; shift ;;
+    --seed) seed=$2; shift 2 ;;
+    *) break ;;
+  esac
+done
 seconds=${1:-20}
 tools/install-deps.sh
 build=build-asan
@@ -40,6 +45,6 @@ if [ "$fuzz_only" = 0 ]; then
 fi
 if [ "$seconds" -gt 0 ]; then
   start=$(date +%s)
-  tools/run-fuzz.sh -t "$seconds" -b "$build"
+  tools/run-fuzz.sh -t "$seconds" -s "$seed" -b "$build"
   echo "run-sanitizers: fuzzing $(($(date +%s) - start)) s"
 fi

@@ -2,6 +2,7 @@
 /// file and line number) → cards (fields of every format aligned to small-field positions) →
 /// model (coordinates resolved, properties per PID, constraints of the selected SPC set).
 #include <algorithm>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/limits.hpp>
 #include <carbody/elements/beam3d.hpp>
@@ -20,7 +21,6 @@ namespace carbody {
 namespace {
 
 using namespace deck;
-namespace fs = std::filesystem;
 
 // --- stage 1: lines ----------------------------------------------------------------------------
 
@@ -63,9 +63,7 @@ void collect_lines(const std::string& path, const std::string& included_from, in
       name += trim(lines[++i]);
     }
     name = trim(name.substr(0, name.find('\'')));
-    fs::path target = fs::path(path).parent_path() / name;
-    if (!fs::exists(target) && fs::exists(name)) target = name;
-    collect_lines(target.string(), location(path, first_line), depth + 1, out);
+    collect_lines(resolve_include(path, name), location(path, first_line), depth + 1, out);
   }
 }
 
@@ -1785,7 +1783,7 @@ class BdfBuilder {
 }  // namespace
 
 Model read_bdf(const std::string& path, const deck::DeckOptions& options) {
-  CARBODY_REQUIRE(std::filesystem::exists(path), path << ": Nastran deck not found");
+  CARBODY_REQUIRE(path_exists(path), path << ": Nastran deck not found");
   BdfBuilder builder(path, options);
   return builder.build();
 }

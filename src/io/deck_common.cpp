@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <carbody/assembly/element_loop.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/io/deck_common.hpp>
 #include <cctype>
@@ -35,6 +36,11 @@ std::vector<std::string> read_lines(const std::string& path, const std::string& 
     lines.push_back(line);
   }
   return lines;
+}
+
+std::string resolve_include(const std::string& including_file, const std::string& name) {
+  const std::string beside = (std::filesystem::path(including_file).parent_path() / name).string();
+  return !path_exists(beside) && path_exists(name) ? name : beside;
 }
 
 std::string trim(std::string_view text) {

@@ -1,6 +1,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/io/gmsh_reader.hpp>
 #include <carbody/io/gmsh_session.hpp>
@@ -41,7 +42,7 @@ CellType to_cell_type(int gmsh_type, const std::string& path) {
 }  // namespace
 
 Mesh read_gmsh_mesh(const std::string& path) {
-  CARBODY_REQUIRE(std::filesystem::is_regular_file(path), path << ": mesh file not found");
+  CARBODY_REQUIRE(regular_file_exists(path), path << ": mesh file not found");
   const bool geometry = std::filesystem::path(path).extension() == ".geo";
   // libgmsh trusts the counts and tags of a .msh file; a malformed one must not reach it.
   if (!geometry) check_msh_file(path);

@@ -2,6 +2,7 @@
 /// parameters and data lines, each with file and line) → model (sets first, then sections,
 /// equipment, couplings, boundaries, the first *FREQUENCY step).
 #include <algorithm>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/limits.hpp>
 #include <carbody/elements/beam3d.hpp>
@@ -19,7 +20,6 @@ namespace carbody {
 namespace {
 
 using namespace deck;
-namespace fs = std::filesystem;
 
 std::string location(const std::string& file, int line) {
   return file + ":" + std::to_string(line);
@@ -111,9 +111,7 @@ void read_blocks(const std::string& path, const std::string& included_from, int 
       std::string file = name;
       if (file.size() >= 2 && (file.front() == '"' || file.front() == '\''))
         file = file.substr(1, file.size() - 2);
-      fs::path target = fs::path(path).parent_path() / file;
-      if (!fs::exists(target) && fs::exists(file)) target = file;
-      read_blocks(target.string(), location(path, first_line), depth + 1, blocks);
+      read_blocks(resolve_include(path, file), location(path, first_line), depth + 1, blocks);
       continue;
     }
     blocks.push_back(block);
@@ -1222,7 +1220,7 @@ class InpBuilder {
 }  // namespace
 
 Model read_inp(const std::string& path, const deck::DeckOptions& options) {
-  CARBODY_REQUIRE(std::filesystem::exists(path), path << ": input deck not found");
+  CARBODY_REQUIRE(path_exists(path), path << ": input deck not found");
   InpBuilder builder(path, options);
   return builder.build();
 }

@@ -1,3 +1,4 @@
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/yaml_reader.hpp>
 #include <carbody/elements/point_mass.hpp>
@@ -185,7 +186,7 @@ Model read_model_file(const std::string& path) {
     if (const YAML::Node mesh = root["mesh"]) {
       const std::filesystem::path mesh_path =
           std::filesystem::path(path).parent_path() / reader.text(mesh, "mesh");
-      CARBODY_REQUIRE(std::filesystem::exists(mesh_path),
+      CARBODY_REQUIRE(path_exists(mesh_path.string()),
                       reader.where(mesh) << ": mesh file '" << mesh_path.string() << "' not found");
       model.mesh = read_gmsh_mesh(mesh_path.string());
     }

@@ -2,6 +2,7 @@
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/atomic_file.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/io/test_modes_csv.hpp>
 #include <carbody/io/uff.hpp>
@@ -40,9 +41,9 @@ void select_modes(ModeShapeSet& shapes, const std::vector<int>& keep) {
 
 /// The model file named in a summary.json: as written, else relative to the result folder.
 std::string locate_model(const std::string& model_file, const std::string& folder) {
-  if (model_file.empty() || fs::exists(model_file)) return model_file;
+  if (model_file.empty() || path_exists(model_file)) return model_file;
   const fs::path beside = fs::path(folder) / model_file;
-  return fs::exists(beside) ? beside.string() : "";
+  return path_exists(beside.string()) ? beside.string() : "";
 }
 
 bool same_mesh(const ModeShapeSet& a, const ModeShapeSet& b) {
@@ -127,12 +128,13 @@ CompareInput read_compare_input(const std::string& path, bool keep_rigid) {
   CompareInput input;
   input.path = path;
   std::string uff_path = path;
-  if (fs::is_directory(path)) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
     uff_path = (fs::path(path) / "modes.unv").string();
-    CARBODY_REQUIRE(fs::exists(uff_path),
+    CARBODY_REQUIRE(path_exists(uff_path),
                     path << ": no modes.unv in the result folder (written by `carbody solve`)");
     const fs::path summary = fs::path(path) / "summary.json";
-    if (fs::exists(summary)) {
+    if (path_exists(summary.string())) {
       std::ifstream in(summary);
       nlohmann::json j;
       try {
@@ -145,7 +147,7 @@ CompareInput read_compare_input(const std::string& path, bool keep_rigid) {
       if (j.contains("units")) input.units = j["units"].value("input", "SI");
     }
   } else {
-    CARBODY_REQUIRE(fs::exists(path), path << ": no such result folder or file");
+    CARBODY_REQUIRE(path_exists(path), path << ": no such result folder or file");
   }
   std::string extension = fs::path(uff_path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

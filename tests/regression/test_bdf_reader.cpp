@@ -609,7 +609,9 @@ TEST(BdfReader, TheSameCoupledPlateAsBdfAndInpInMillimetresGivesTheSameModes) {
   Model inp_model = read_model(dir + "/plate.inp", "mm-t-s");
   ASSERT_EQ(bdf_model.rigid_links.size(), 2u);
   ASSERT_EQ(inp_model.rigid_links.size(), 2u);
-  for (Model* m : {&bdf_model, &inp_model}) m->analysis.request = {{}, 3000.0, {}};
+  ModalRequest below_3000_hz;
+  below_3000_hz.f_high_hz = 3000.0;
+  for (Model* m : {&bdf_model, &inp_model}) m->analysis.request = below_3000_hz;
   const SolveOutcome bdf = solve_model(bdf_model, false);
   const SolveOutcome inp = solve_model(inp_model, false);
   ASSERT_EQ(bdf.status, "ok") << bdf.message;

@@ -149,7 +149,9 @@ Model make_model(bool approximate) {
   for (int j = 0; j <= kNy; ++j) clamp.nodes.push_back(plate_node(0, j));
   clamp.fixed.fill(true);
   model.supports.push_back(clamp);
-  model.analysis.request = {{}, 300.0, {}, 100};
+  model.analysis.request = ModalRequest{};
+  model.analysis.request.f_high_hz = 300.0;
+  model.analysis.request.max_modes = 100;
   model.analysis.mass = MassScheme::Consistent;
   validate(model);
   return model;

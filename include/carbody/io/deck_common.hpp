@@ -21,6 +21,11 @@ namespace carbody::deck {
 /// InputError naming `path` (and `included_from`, if given) when the file cannot be read.
 std::vector<std::string> read_lines(const std::string& path, const std::string& included_from = "");
 
+/// The file an INCLUDE in `including_file` names: `name` beside the including file, else `name` as
+/// given (relative to the working directory) when only that exists; the first when neither does,
+/// so that read_lines reports it.
+std::string resolve_include(const std::string& including_file, const std::string& name);
+
 std::string trim(std::string_view text);
 std::string to_upper(std::string_view text);
 
