@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <carbody/core/atomic_file.hpp>
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/yaml_reader.hpp>
 #include <carbody/generators/coach_generator.hpp>
 #include <carbody/io/gmsh_session.hpp>
@@ -773,8 +773,7 @@ RoofArc roof_arc(const CoachParameters& params) {
 }
 
 CoachParameters read_coach_parameters(const std::string& path) {
-  CARBODY_REQUIRE(path_exists(path),
-                  path << ": coach parameter file not found (--params)");
+  CARBODY_REQUIRE(path_exists(path), path << ": coach parameter file not found (--params)");
   const YAML::Node root = load_yaml_file(path, "coach parameter file");
   const ParameterReader reader(path);
   CoachParameters params;

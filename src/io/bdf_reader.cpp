@@ -2,8 +2,8 @@
 /// file and line number) → cards (fields of every format aligned to small-field positions) →
 /// model (coordinates resolved, properties per PID, constraints of the selected SPC set).
 #include <algorithm>
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/limits.hpp>
 #include <carbody/elements/beam3d.hpp>
 #include <carbody/elements/point_mass.hpp>

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <carbody/assembly/element_loop.hpp>
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/io/deck_common.hpp>
 #include <cctype>
 #include <cerrno>

@@ -1,8 +1,8 @@
 #include <gmsh.h>
 
 #include <algorithm>
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/io/gmsh_reader.hpp>
 #include <carbody/io/gmsh_session.hpp>
 #include <carbody/io/msh_check.hpp>

@@ -2,8 +2,8 @@
 /// parameters and data lines, each with file and line) → model (sets first, then sections,
 /// equipment, couplings, boundaries, the first *FREQUENCY step).
 #include <algorithm>
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/limits.hpp>
 #include <carbody/elements/beam3d.hpp>
 #include <carbody/elements/point_mass.hpp>

@@ -1,5 +1,5 @@
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/yaml_reader.hpp>
 #include <carbody/elements/point_mass.hpp>
 #include <carbody/io/gmsh_reader.hpp>

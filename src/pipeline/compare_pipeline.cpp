@@ -2,8 +2,8 @@
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/atomic_file.hpp>
-#include <carbody/core/file_system.hpp>
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/io/test_modes_csv.hpp>
 #include <carbody/io/uff.hpp>
 #include <carbody/pipeline/compare_pipeline.hpp>
