@@ -37,7 +37,9 @@
 ///     is taken at s = (ω²_k + ω²_{k+1})/2, k = max_modes. ν(K − sM) = k proves that the k reported
 ///     modes are exactly the k lowest. If ω²_k and ω²_{k+1} are one repeated eigenvalue (relative
 ///     gap < kClusterRelativeGap) no shift separates them, so k is lowered to the last gap below
-///     the cluster and the message says so.
+///     the cluster and the message says so; when there is none (the cap falls in the lowest
+///     cluster asked for, e.g. max_modes 3 on a free body with six rigid modes), the count is taken
+///     above the cluster and max_modes of its copies are reported, as for a mode count N.
 ///  5. Tiny problems, where the requested subspace would be (almost) the whole space, use a dense
 ///     generalized eigensolver instead (n ≤ kDenseMaxDofs); the same certificate applies.
 ///  6. Many modes (N > 1.5 slices, ModalOptions::slice_modes): the single shift above needs a
@@ -1415,7 +1417,12 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
           std::max({std::abs(lower_value), std::abs(upper_value), std::abs(sigma)});
       return upper_value - lower_value <= kClusterRelativeGap * scale;
     };
-    if (!plan.cap_is_max_modes && same_eigenvalue(k)) {
+    // A cap (max_modes) inside a repeated eigenvalue backs off below it (further down), unless the
+    // cluster is the lowest one asked for (max_modes 3 on a free body: the six rigid modes),
+    // where nothing would be left; a count N, and such a cap, go above the cluster instead.
+    Index below_cluster = k;
+    while (below_cluster > plan.count_low && same_eigenvalue(below_cluster)) --below_cluster;
+    if (same_eigenvalue(k) && (!plan.cap_is_max_modes || below_cluster == plan.count_low)) {
       // Mode N is one copy of a repeated eigenvalue: the count goes above the whole cluster and N
       // of its copies are reported (as asked; which copies is immaterial, they span one
       // eigenspace with the rest of the cluster).
@@ -1456,12 +1463,7 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
       missing = above.negative_pivots - top;
       return above.negative_pivots > top ? Verdict::Missing : Verdict::Contradiction;
     }
-    while (k > plan.count_low && same_eigenvalue(k)) --k;
-    if (k == plan.count_low) {
-      failure = "the lowest " + std::to_string(k_max + 1 - plan.count_low) +
-                " modes asked for are one repeated eigenvalue, no Sturm shift separates them.";
-      return Verdict::Contradiction;
-    }
+    k = below_cluster;
     const double midpoint = 0.5 * (pairs.omega2[k - 1] + pairs.omega2[k]);
     SturmCountResult mid_count;
     if (!counted_sturm(midpoint, mid_count)) {

@@ -15,6 +15,9 @@ Steps (every command is echoed to stderr):
          N = sturm_count of DIR/carbody/summary.json: every mode of the deck below F, rigid included
   4. carbody export ... --modes N      (the same deck, *FREQUENCY N)
   5. ccx -i deck (in DIR, timed)       -> DIR/deck.dat, eigenvalue table parsed as in run.sh
+--modes N (a count request, what a CalculiX `*FREQUENCY N` user asks): steps 3 and 4 become one
+deck, exported with --modes N, which both codes solve as written (`carbody solve DIR/deck.inp
+--out DIR/carbody`, no option: the deck's *FREQUENCY N is the request, the N lowest modes).
 --ccx-element S8R (shells-only decks, e.g. --model box): step 5 runs ccx on the deck rewritten by
 quadratic_shells.py as S8R/S6 on the same element layout (one mid-side node per edge), CalculiX's
 accurate shell: its S4 expands into one C3D8I brick through the thickness, too stiff in bending at
@@ -31,7 +34,8 @@ difference = (f_carbody - f_ccx) / f_ccx. Prints a Markdown table; exit 1 when a
 differs by more than --tolerance (default 1 %).
 
 usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--model coach|box] [--carbody build/carbody]
-       [--fmax 25] [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended] [--ccx-element S4|S8R]
+       [--fmax 25 | --modes N] [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended]
+       [--ccx-element S4|S8R]
 """
 import argparse
 import json
@@ -92,6 +96,8 @@ def main():
     parser.add_argument("--carbody", default=os.path.join(ROOT, "build", "carbody"))
     parser.add_argument("--params", default=os.path.join(ROOT, "meshes", "icf_coach", "coach_params.yaml"))
     parser.add_argument("--fmax", type=float, default=None, help="band [Hz] (default 25 for the coach, 6 for the box)")
+    parser.add_argument("--modes", type=int, default=None,
+                        help="the N lowest modes (the deck's *FREQUENCY N) instead of the band below --fmax")
     parser.add_argument("--threads", type=int, default=2, help="threads for both codes (default 2)")
     parser.add_argument("--work", help="work directory (kept; default: a new temporary directory)")
     parser.add_argument("--tolerance", type=float, default=0.01, help="relative, flexible modes (default 0.01)")
@@ -127,12 +133,19 @@ def main():
         with open(os.path.join(work, model), "w") as f:
             f.write(run_ladder.MODEL.format(fmax=args.fmax))
     export = [carbody, "export", os.path.join(work, model), "--format", "inp", "--out", deck, "-q"]
-    notes = run(export + ["--modes", "1"]).stderr
-    run([carbody, "solve", deck, "--fmax", f"{args.fmax:g}", "--max-modes", "100000", "--out",
-         os.path.join(work, "carbody"), "-q"], env=env, timed=os.path.join(work, "carbody.time"))
-    summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
-    n_modes = int(summary["sturm_count"])
-    run(export + ["--modes", str(n_modes)])
+    if args.modes:
+        notes = run(export + ["--modes", str(args.modes)]).stderr
+        run([carbody, "solve", deck, "--out", os.path.join(work, "carbody"), "-q"], env=env,
+            timed=os.path.join(work, "carbody.time"))
+        summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
+        n_modes = len(summary["frequencies_hz"])
+    else:
+        notes = run(export + ["--modes", "1"]).stderr
+        run([carbody, "solve", deck, "--fmax", f"{args.fmax:g}", "--max-modes", "100000", "--out",
+             os.path.join(work, "carbody"), "-q"], env=env, timed=os.path.join(work, "carbody.time"))
+        summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
+        n_modes = int(summary["sturm_count"])
+        run(export + ["--modes", str(n_modes)])
     ccx_job = "deck"
     if args.ccx_element == "S8R":
         ccx_job = "deck_s8r"
@@ -155,8 +168,9 @@ def main():
         print(f"## {title} h = {args.size:g} m: carbody (S4 deck) vs CalculiX S8R on the same element layout\n")
     else:
         print(f"## {title} h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
-    print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; "
-          f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
+    asked = (f"the {n_modes} lowest modes (*FREQUENCY {args.modes}), {n_rigid} rigid" if args.modes else
+             f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
+    print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; {asked}")
     if args.ccx_element == "S8R":
         print(f"- CalculiX deck: {os.path.join(work, ccx_job + '.inp')}, the deck's shells as S8R/S6 "
               f"(quadratic_shells.py: a mid-side node on every edge; ccx expands S8R into C3D20R)")
@@ -172,6 +186,8 @@ def main():
     print("|---|---:|---:|")
     print(f"| carbody solve | {carbody_wall:.2f} | {carbody_rss / 1e6:.0f} |")
     print(f"| ccx | {ccx_wall:.2f} | {ccx_rss / 1e6:.0f} |")
+    phases = ", ".join(f"{k} {v:.1f}" for k, v in summary.get("timings", {}).items())
+    print(f"\ncarbody: {summary.get('n_operator_applications', '?')} operator applications; phases [s]: {phases}")
     print(f"\nspeed-up (ccx wall / carbody wall): {ccx_wall / carbody_wall:.2f}; "
           f"memory ratio (ccx / carbody): {ccx_rss / carbody_rss:.2f}\n")
 

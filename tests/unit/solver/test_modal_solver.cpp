@@ -269,6 +269,28 @@ TEST(ModalSolver, CapInsideARepeatedEigenvalueBacksOffBelowTheCluster) {
   EXPECT_LT(result.sturm_shift_omega2, single[1]);
 }
 
+TEST(ModalSolver, CapInsideTheLowestRepeatedEigenvalueReportsCopiesCertifiedAboveIt) {
+  // 6 free chains: modes 1-6 rigid (ω² = 0, six copies). max_modes = 3 splits the lowest cluster:
+  // there is no gap below it to back off to, so the count goes above it (ν = 6 between modes 6
+  // and 7) and 3 of its copies are reported: max_modes 3 on a free body.
+  const int n = 50, copies = 6;
+  const double k = 1e5, m = 1.0;
+  const SparseMatrix K = test::block_diagonal(test::free_free_chain_stiffness(n, k), copies);
+  const SparseMatrix M = test::block_diagonal(test::lumped_mass(n, m), copies);
+  const std::vector<double> single = test::free_free_chain_omega2(n, k, m);
+  ModalOptions options = quiet_options(test::hz_between(single[3], single[4]));
+  options.max_modes = 3;
+  const ModalResult result = solve_modal_band(K, M, options);
+  ASSERT_EQ(result.status, ModalStatus::Converged) << result.message;
+  EXPECT_TRUE(result.capped);
+  ASSERT_EQ(result.n_modes(), 3);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(result.omega2[j], 0.0, 1e-9 * single[1]);
+  EXPECT_EQ(result.sturm_count, 6);
+  EXPECT_GT(result.sturm_shift_omega2, 0.0);
+  EXPECT_LT(result.sturm_shift_omega2, single[1]);
+  EXPECT_LT(result.max_orthogonality_error, 1e-8);
+}
+
 TEST(ModalSolver, NoEigenvalueBelowFmaxIsAnEmptyConvergedResult) {
   const int n = 100;
   const double k = 1e6, m = 1.0;
