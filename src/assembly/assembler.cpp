@@ -39,8 +39,7 @@ std::vector<char> active_dofs(const Model& model) {
       }
       continue;
     }
-    const auto k = spring6(spring.stiffness, spring.axes, model.mesh.coordinates(spring.node_a),
-                           model.mesh.coordinates(spring.node_b));
+    const auto k = two_node_spring_stiffness(spring, model.mesh);
     for (int d = 0; d < kDofsPerNode; ++d) {
       if (k(d, d) > 0.0) active[kDofsPerNode * spring.node_a + d] = 1;
       if (k(6 + d, 6 + d) > 0.0) active[kDofsPerNode * spring.node_b + d] = 1;

@@ -1340,6 +1340,7 @@ class BdfBuilder {
         CARBODY_REQUIRE(!ends.empty(), card->where() << ": no grid given");
         Spring spring;
         spring.name = std::string(name) + " " + std::to_string(eid);
+        spring.scalar = true;
         spring.node_a = ends[0].first;
         spring.axes = frame(ends[0].first);
         const int c = static_cast<int>(ends[0].second) - 1;
@@ -1363,9 +1364,9 @@ class BdfBuilder {
     }
     if (m_celas_apart > 0) {
       m_notes.push_back(std::to_string(m_celas_apart) +
-                        " CELAS spring(s) join grids that are apart: carbody's spring acts " +
-                        "at their midpoint (rigid-body invariant, like CBUSH), Nastran's CELAS "
-                        "does not couple rotations");
+                        " CELAS spring(s) join grids that are apart: scalar springs as in "
+                        "Nastran, which resist a rigid rotation of the pair unless their "
+                        "component is along the line joining the grids");
     }
     for (const Card* card : cards("CBUSH")) {
       const long eid = card->id(0, "EID");

@@ -900,14 +900,16 @@ class InpBuilder {
         spring.axes = frame(e.nodes[0]);
         if (type == "SPRING2") {
           spring.node_b = e.nodes[1];
+          spring.scalar = true;
           CARBODY_REQUIRE(
               frame(e.nodes[0]).isApprox(frame(e.nodes[1]), 1e-12),
               e.where << ": SPRING2 " << id << " joins nodes with different *TRANSFORM frames");
           if ((m_model.mesh.coordinates(e.nodes[0]) - m_model.mesh.coordinates(e.nodes[1])).norm() >
               0.0) {
             m_notes.push_back(e.where + ": SPRING2 " + std::to_string(id) +
-                              " joins nodes that are apart: carbody's spring acts at their "
-                              "midpoint (rigid-body invariant)");
+                              " joins nodes that are apart: a scalar spring as in CalculiX, "
+                              "which resists a rigid rotation of the pair unless its DOF is "
+                              "along the line joining the nodes");
           }
         }
         spring.stiffness(d) = k * (d < 3 ? m_units.stiffness() : m_units.rotational_stiffness());

@@ -254,7 +254,8 @@ TEST(Coach, EquipmentBouncesAtItsMountFrequency) {
 TEST(Coach, SuspendedBodyBouncesOnTheSecondarySprings) {
   const CoachCase& c = coach_case();
   Model model = read_model(c.summary.suspended_model_path);
-  model.analysis.request = {{}, 2.0, {}};
+  model.analysis.request = ModalRequest{};
+  model.analysis.request.f_high_hz = 2.0;
   const SolveOutcome o = solve_model(model, false);
   ASSERT_EQ(o.status, "ok") << o.message;
   EXPECT_EQ(o.rigid.expected, 0);

@@ -352,6 +352,36 @@ TEST(InpReader, SpringMassChainMatchesTheExactChain) {
   }
 }
 
+// A mass on scalar springs to a fixed node 1 m away along x: SPRING2 (CalculiX) and CELAS2
+// (Nastran) in z between the two nodes, grounded springs in x and y. Both codes define the scalar
+// spring as k between the same DOF of both nodes, with no offset and no rotation: the three modes
+// are exactly ω² = k/m. (Acting at the midpoint instead, the z spring would couple the mass
+// node's massless rotation ry, which condenses its z stiffness away: a zero-frequency mode.)
+TEST(InpReader, ScalarSpringsBetweenNodesApartAreTheScalarSpringsOfCalculixAndNastran) {
+  const double k = 5000.0, m = 2.0;
+  const std::string dir = fresh_directory("deck_scalar_springs");
+  std::ostringstream inp;
+  inp << "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n*ELEMENT, TYPE=SPRING2, ELSET=KZ\n1, 1, 2\n"
+      << "*ELEMENT, TYPE=SPRING1, ELSET=KX\n2, 2\n*ELEMENT, TYPE=SPRING1, ELSET=KY\n3, 2\n"
+      << "*ELEMENT, TYPE=MASS, ELSET=M\n4, 2\n*SPRING, ELSET=KZ\n3, 3\n"
+      << k << "\n*SPRING, ELSET=KX\n1\n"
+      << k << "\n*SPRING, ELSET=KY\n2\n"
+      << k << "\n*MASS, ELSET=M\n"
+      << m << "\n*BOUNDARY\n1, 1, 6\n*STEP\n*FREQUENCY\n3\n*END STEP\n";
+  write_text(dir + "/springs.inp", inp.str());
+  std::ostringstream bdf;
+  bdf << "GRID,1,,0.,0.,0.,,123456\nGRID,2,,1.,0.,0.\nCONM2,10,2,," << m << "\nCELAS2,11," << k
+      << ",1,3,2,3\nCELAS2,12," << k << ",2,1\nCELAS2,13," << k << ",2,2\nEIGRL,1,,,3\n";
+  write_text(dir + "/springs.bdf", bdf.str());
+  for (const std::string name : {"springs.inp", "springs.bdf"}) {
+    const SolveOutcome o = solve_model(read_model(dir + "/" + name), false);
+    ASSERT_EQ(o.status, "ok") << name << ": " << o.message;
+    ASSERT_EQ(o.modal.n_modes(), 3) << name;
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(o.modal.omega2(j), k / m, 1e-9 * k / m) << name;
+    EXPECT_EQ(o.n_mass_floor_dofs, 0) << name << ": no massless DOF with stiffness";
+  }
+}
+
 // --- `carbody solve DECK`: the reader is picked from the extension -----------------------------
 
 namespace {

@@ -67,6 +67,16 @@ inline ElementMatrices<2> beam3d_with_end_conditions(const Vec3& x1, const Vec3&
   return e;
 }
 
+/// Stiffness of a spring between two nodes (per node UX..RZ, global axes): spring6 at the midpoint
+/// of the nodes, or, for a scalar spring (Spring::scalar), spring6 with no offsets, the CELAS /
+/// SPRING2 matrix k [1 −1; −1 1] between the same DOF of both nodes.
+inline ElementMatrices<2>::Matrix two_node_spring_stiffness(const Spring& spring,
+                                                            const Mesh& mesh) {
+  if (spring.scalar) return spring6(spring.stiffness, spring.axes);
+  return spring6(spring.stiffness, spring.axes, mesh.coordinates(spring.node_a),
+                 mesh.coordinates(spring.node_b));
+}
+
 /// `kernel(scheme)` for Consistent or Lumped; for Averaged, both and M = ½(M_c + M_l) (types.hpp).
 template <typename Kernel>
 auto with_mass_scheme(MassScheme scheme, Kernel&& kernel) {
@@ -138,8 +148,7 @@ void for_each_element(const Model& model, MassScheme mass_scheme, Visitor&& visi
       visitor(std::array<int, 1>{{spring.node_a}}, matrices);
     } else {
       ElementMatrices<2> matrices;
-      matrices.K = spring6(spring.stiffness, spring.axes, mesh.coordinates(spring.node_a),
-                           mesh.coordinates(spring.node_b));
+      matrices.K = two_node_spring_stiffness(spring, mesh);
       visitor(std::array<int, 2>{{spring.node_a, spring.node_b}}, matrices);
     }
   }

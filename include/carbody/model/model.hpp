@@ -63,6 +63,12 @@ struct Spring {
   Vec6 stiffness = Vec6::Zero();  ///< [N/m ×3, N·m/rad ×3] in `axes`
   Vec6 damping = Vec6::Zero();    ///< [N·s/m ×3, N·m·s/rad ×3], stored for later use
   Mat3 axes = Mat3::Identity();   ///< rows: spring axes in global coordinates
+  /// false (CBUSH, YAML mounts): the spring acts at the midpoint of its nodes, each carried there
+  /// rigidly, so it is invariant under rigid-body motion (elements/spring6.hpp). true (Nastran
+  /// CELAS, CalculiX SPRING2): a scalar spring between the same DOF of both nodes, no offset, as
+  /// those codes define it; when the nodes are apart it resists a rigid rotation of the pair
+  /// (unless its direction is along the line joining them) and couples no rotation.
+  bool scalar = false;
 };
 
 enum class RigidLinkType { Rbe2, Rbe3 };
