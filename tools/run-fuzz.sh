@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Runs libFuzzer targets of fuzz/ for a fixed time budget each and fails on any crash, hang, leak
 # or unexpected exception.
-#   tools/run-fuzz.sh [-t SECONDS] [-s SEED] [-b BUILD_DIR] [-o OUT_DIR] [TARGET ...]
+#   tools/run-fuzz.sh [-t SECONDS] [-s SEED] [-T SECONDS] [-b BUILD_DIR] [-o OUT_DIR] [TARGET ...]
 #     -t  time budget per target in seconds (default 20)
 #     -s  libFuzzer's random seed (default 0: a new one each run, printed in the log). A fixed
 #         seed makes the run repeat the same mutations (as far as the time budget reaches): CI
 #         uses one, so that its verdict on a commit does not depend on luck; campaigns do not.
+#     -T  one input running longer than this (wall clock) is a hang finding (default 10; a
+#         campaign sharing the machine with builds needs more, or starved inputs look hung)
 #     -b  the clang build holding fuzz/fuzz_<target> (default build-asan, tools/run-sanitizers.sh)
 #     -o  where the logs, corpora and findings go (default fuzz-out)
 #     TARGET  any of model_yaml msh inp bdf ride dva (default: all six)
@@ -21,15 +23,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=20
 seed=0
+input_timeout=10
 build=build-asan
 out=fuzz-out
-while getopts "t:s:b:o:" option; do
+while getopts "t:s:T:b:o:" option; do
   case "$option" in
     t) seconds=$OPTARG ;;
     s) seed=$OPTARG ;;
+    T) input_timeout=$OPTARG ;;
     b) build=$OPTARG ;;
     o) out=$OPTARG ;;
-    *) sed -n '2,11p' "$0" >&2; exit 2 ;;
+    *) sed -n '2,13p' "$0" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -70,9 +74,9 @@ for target in "${targets[@]}"; do
   done
   log="$out/$target.log"
   rc=0
-  # -timeout: one input over 10 s is a hang; -rss_limit_mb: over 2 GB is an out-of-memory finding.
+  # -timeout: one input over input_timeout s is a hang; -rss_limit_mb: over 2 GB is out of memory.
   nice -n 10 "$build/fuzz/fuzz_$target" "$corpus" -dict="fuzz/dict/$target.dict" \
-    -seed="$seed" -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+    -seed="$seed" -max_total_time="$seconds" -max_len=16384 -timeout="$input_timeout" -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || rc=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   edges=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
