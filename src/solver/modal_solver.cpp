@@ -76,6 +76,7 @@
 #include <carbody/solver/modal_solver.hpp>
 #include <carbody/solver/sturm_count.hpp>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <numeric>
@@ -256,6 +257,7 @@ struct LanczosRun {
   double lanczos_seconds = 0.0;
   Index n_restarts = 0;
   bool no_room = false;  ///< the block basis does not fit in the (deflated) space: not run
+  bool stopped = false;  ///< stopped after the first cycle by run_block's `stop_after_first_cycle`
 };
 
 /// Name of the Krylov eigensolver selected by the options (ModalResult::eigensolver).
@@ -282,10 +284,14 @@ Index block_basis_columns(Index nev, Index p, Index n, double max_basis_gb) {
 /// side above the shift, with `deflated` projected out; the converged pairs as ω² = shift + 1/θ
 /// (ascending). The run ends when the `required` pairs nearest above the shift have converged
 /// (0: all nev). `no_room` when the basis and the deflated vectors would not fit in the space.
+/// `stop_after_first_cycle` (may be empty) sees the first cycle's Ritz values as ω², ascending,
+/// converged or not; true ends the run there with `stopped` and no pairs.
 template <typename Inverse>
-LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M, const Eigen::MatrixXd& deflated,
-                     Index nev, Index required, double shift, unsigned seed,
-                     const ModalOptions& options, const ProgressLog& log) {
+LanczosRun run_block(
+    const Inverse& inverse, const SparseMatrix& M, const Eigen::MatrixXd& deflated, Index nev,
+    Index required, double shift, unsigned seed, const ModalOptions& options,
+    const ProgressLog& log,
+    const std::function<bool(const Eigen::VectorXd& omega2)>& stop_after_first_cycle = {}) {
   LanczosRun run;
   const Index n = M.rows();
   BlockKrylovSchurOptions block;
@@ -302,6 +308,16 @@ LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M, const Eigen:
     log("  cycle ", cycle + 1, ": ", converged, " of ", wanted, " required Ritz pairs converged, ",
         seconds_since(start_clock), " s, RSS ", current_rss_gb(), " GB");
   };
+  if (stop_after_first_cycle) {
+    block.stop_after_first_cycle = [&](const Eigen::VectorXd& theta) {
+      // Wanted side first (θ > 0, descending: ω² ascending); the others are far from the shift.
+      Eigen::Index above = 0;
+      while (above < theta.size() && theta[above] > 0.0) ++above;
+      Eigen::VectorXd omega2(above);
+      for (Eigen::Index j = 0; j < above; ++j) omega2[j] = shift + 1.0 / theta[j];
+      return stop_after_first_cycle(omega2);
+    };
+  }
   if (block.ncv + block.block_size + deflated.cols() > n) {
     run.no_room = true;
     return run;
@@ -317,11 +333,13 @@ LanczosRun run_block(const Inverse& inverse, const SparseMatrix& M, const Eigen:
   }
   run.lanczos_seconds = seconds_since(start_clock);
   run.all_converged = block_run.converged && !block_run.breakdown;
+  run.stopped = block_run.stopped;
   run.n_restarts = block_run.n_restarts;
   log("  ", block_run.n_restarts, " restarts, ", block_run.n_block_solves, " block solves (",
       block_run.n_solved_vectors, " vectors): solves ", block_run.solve_seconds,
       " s, orthogonalisation ", block_run.orthogonalise_seconds, " s, Rayleigh-Ritz/restarts ",
       block_run.restart_seconds, " s");
+  if (run.stopped) return run;
   const Index count = block_run.theta.size();
   run.pairs.omega2.resize(count);
   for (Index j = 0; j < count; ++j) {
@@ -1097,53 +1115,31 @@ void refine_lowest_pairs(const Inverse& inverse, const SparseMatrix& K, const Sp
   pairs.omega2.head(m) = values;
 }
 
-/// Outcome of estimate_shift.
-struct ShiftEstimate {
-  bool ok = false;        ///< the estimate run converged the wanted pairs
-  bool refactor = false;  ///< the trial shift is off: refactorise at `sigma`
-  double sigma = 0.0;     ///< the shift placed from the estimated band [rad²/s²]
-  double omega2_low = 0.0, omega2_high = 0.0;  ///< estimated band of the wanted modes
-  double seconds = 0.0;
-};
+/// A trial shift at least this many times the estimated ω² of the top wanted mode below zero is
+/// refined (shift_for_lowest).
+constexpr double kTrialShiftFarBelow = 3.0;
+/// Below this fraction of the trial |σ|, the top wanted ω² is taken as zero (only rigid modes
+/// wanted): the trial is kept.
+constexpr double kRigidFractionOfTrial = 1e-4;
 
-/// Loose tolerance of the estimate run: Ritz values are then good to ~1e-8 relative (the square of
-/// the residual), far more than the shift placement needs.
-constexpr double kEstimateTolerance = 1e-4;
-/// The trial shift is kept when it lies within this factor (in ω²) of the one placed from the
-/// estimated band: convergence changes little within it, a refactorisation costs more.
-constexpr double kShiftRefineRatio = 16.0;
-
-/// Estimate, then refine (requests for the N lowest modes, whose band is unknown before the
-/// solve): one loose-tolerance block Krylov–Schur run on the factor at the trial shift gives the
-/// band the `wanted` lowest modes occupy, [ω²_1, ω²_wanted]; the shift is then placed from its top
-/// as for a band request, σ = −shift_fraction² ω²_wanted (σ = −(2π shift_fraction f_wanted)²).
-/// A trial σ far below the band converges slowly (θ ratios (ω²_j − σ)/(ω²_i − σ) near 1), one far
-/// above it makes K − σM nearly singular on a free body. No estimate with Spectra (block_size 0)
-/// or when the block basis does not fit.
-template <typename Inverse>
-ShiftEstimate estimate_shift(const Inverse& inverse, const SparseMatrix& M, double sigma,
-                             Index wanted, const ModalOptions& options, const ProgressLog& log) {
-  ShiftEstimate estimate;
-  const Index n = M.rows();
-  const Index p = options.block_size;
-  const Index nev = wanted + std::max(wanted / 10, Index{4});
-  if (p <= 0 || 2 * (block_basis_columns(nev, p, n, options.max_basis_gb) + p) > n) return estimate;
-  ModalOptions loose = options;
-  loose.tolerance = kEstimateTolerance;
-  const Eigen::MatrixXd none(n, 0);
-  log("estimating the band of the ", wanted, " lowest modes (tolerance ", kEstimateTolerance,
-      ", shift ", sigma, " rad^2/s^2)");
-  LanczosRun run = run_block(inverse, M, none, nev, wanted, sigma, 20230u, loose, log);
-  estimate.seconds = run.lanczos_seconds;
-  if (run.pairs.size() < wanted || run.non_finite || !run.error.empty()) return estimate;
-  estimate.ok = true;
-  estimate.omega2_low = run.pairs.omega2[0];
-  estimate.omega2_high = run.pairs.omega2[wanted - 1];
-  if (!(estimate.omega2_high > 0.0)) return estimate;  // only rigid modes wanted: keep the trial
-  estimate.sigma = -options.shift_fraction * options.shift_fraction * estimate.omega2_high;
-  const double ratio = sigma / estimate.sigma;
-  estimate.refactor = ratio > kShiftRefineRatio || ratio < 1.0 / kShiftRefineRatio;
-  return estimate;
+/// Shift for a request of the N lowest modes, whose band is unknown before the solve, from the
+/// first cycle of the run at the trial shift σ_t (run_block's stop_after_first_cycle): its Ritz
+/// value of the top wanted mode, ω²_N (an upper bound: Ritz θ ≤ θ_N on the wanted side), places
+/// σ = −shift_fraction² ω²_N as for a band request, but the factor is recomputed only when the
+/// trial is far below the band, |σ_t| > kTrialShiftFarBelow · ω²_N. The convergence of the top
+/// wanted mode against the next, 1 − ρ ≈ δ ω²_N / (ω²_{N+1} − σ) (δ its relative gap), makes the
+/// Krylov iterations grow like √(1 + |σ|/ω²_N): at the threshold about twice those at the refined
+/// shift, more than a factorisation costs. Measured (validation/BENCHMARKS.md, the 35k-node box,
+/// the 30 lowest, |σ_t|/ω²_N = 0.62): 23 block solves at the trial against 20 after refactoring,
+/// where the factorisation costs about 15 block solves. Returns σ_t when it is kept (also when ω²_N
+/// < kRigidFractionOfTrial · |σ_t|: only rigid modes wanted, a shift near 0 would make K − σM
+/// nearly singular on a free body, or when the cycle did not reach mode N).
+double shift_for_lowest(double trial, const Eigen::VectorXd& omega2, Index wanted,
+                        double shift_fraction) {
+  if (wanted < 1 || omega2.size() < wanted) return trial;
+  const double top = omega2[wanted - 1];
+  if (!(top > kRigidFractionOfTrial * -trial) || -trial <= kTrialShiftFarBelow * top) return trial;
+  return -shift_fraction * shift_fraction * top;
 }
 
 /// Drops the `count` lowest pairs (those below the band's lower end) from a finished result.
@@ -1569,26 +1565,6 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
       log("factorised in ", result.timings.factorize, " s (", inverse.factor_entries(),
           " entries in L, factor ", inverse.factor_gb(), " GB), RSS ", current_rss_gb(),
           " GB, peak ", peak_rss_gb(), " GB");
-      if (!shift_from_band) {
-        const ShiftEstimate estimate = estimate_shift(inverse, M, sigma, plan.wanted, options, log);
-        result.n_estimate_operator_applications = static_cast<int>(inverse.n_solves());
-        result.timings.lanczos += estimate.seconds;
-        if (estimate.ok && estimate.refactor) {
-          log("shift refined from ", sigma, " to ", estimate.sigma, " rad^2/s^2 (estimated band ",
-              frequency_hz(estimate.omega2_low), " - ", frequency_hz(estimate.omega2_high), " Hz)");
-          inverse.release();
-          const auto refactor_start = Clock::now();
-          try {
-            inverse.set_shift(estimate.sigma);
-          } catch (const NumericalError& error) {
-            result.timings.factorize += seconds_since(refactor_start);
-            return finish_empty(ModalStatus::FactorizationFailed, error.what());
-          }
-          result.timings.factorize += seconds_since(refactor_start);
-          sigma = estimate.sigma;
-          result.shift_omega2 = sigma;
-        }
-      }
     }
     log("attempt ", attempt, " of ", options.max_attempts, ", ", n_locked, " locked mode(s)");
     const unsigned seed = 20240u + static_cast<unsigned>(attempt);
@@ -1605,7 +1581,39 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     const bool use_block = block_fits && !whole_space && !block_failed;
     // The `need` lowest modes must converge; the margin modes above them need not (see
     // BlockKrylovSchurOptions::required): the certificate checks the count in the band.
-    if (use_block) run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
+    if (use_block && attempt == 1 && !shift_from_band) {
+      // The N lowest: the first cycle at the trial shift decides whether to refactorise.
+      double refined = sigma;
+      run = run_block(
+          inverse, M, locked.modes, nev, need, sigma, seed, options, log,
+          [&](const Eigen::VectorXd& omega2) {
+            refined = shift_for_lowest(sigma, omega2, plan.wanted, options.shift_fraction);
+            if (refined != sigma) {
+              log("first cycle: the ", plan.wanted, " lowest modes up to about ",
+                  frequency_hz(omega2[plan.wanted - 1]), " Hz, far above the trial shift");
+            }
+            return refined != sigma;
+          });
+      if (run.stopped) {
+        result.timings.lanczos += run.lanczos_seconds;
+        result.n_estimate_operator_applications = static_cast<int>(inverse.n_solves());
+        log("shift refined from ", sigma, " to ", refined, " rad^2/s^2");
+        inverse.release();
+        const auto refactor_start = Clock::now();
+        try {
+          inverse.set_shift(refined);
+        } catch (const NumericalError& error) {
+          result.timings.factorize += seconds_since(refactor_start);
+          return finish_empty(ModalStatus::FactorizationFailed, error.what());
+        }
+        result.timings.factorize += seconds_since(refactor_start);
+        sigma = refined;
+        result.shift_omega2 = sigma;
+        run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
+      }
+    } else if (use_block) {
+      run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
+    }
     if (!use_block || run.no_room) {
       if (options.block_size > 0) spectra_fallback = true;
       // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).

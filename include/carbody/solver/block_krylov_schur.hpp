@@ -77,6 +77,11 @@ struct BlockKrylovSchurOptions {
   /// required):
   /// progress for the caller's log, at millions of DOF a cycle takes minutes. May be empty.
   std::function<void(int cycle, Eigen::Index converged, Eigen::Index required)> on_cycle;
+  /// Asked once, after the first cycle's Rayleigh–Ritz unless that already converged, with all
+  /// Ritz values θ of the basis (wanted order, converged or not): true stops the run there
+  /// (BlockKrylovSchurResult::stopped, `theta` holding those values, no vectors). A caller whose
+  /// shift was a guess decides from them whether to refactorise elsewhere. May be empty.
+  std::function<bool(const Eigen::VectorXd& theta)> stop_after_first_cycle;
 };
 
 struct BlockKrylovSchurResult {
@@ -87,6 +92,7 @@ struct BlockKrylovSchurResult {
   Eigen::MatrixXd vectors;
   bool converged = false;  ///< the `required` most wanted Ritz pairs all converged
   bool breakdown = false;  ///< no new direction found (space exhausted, or M not positive definite)
+  bool stopped = false;    ///< stopped by BlockKrylovSchurOptions::stop_after_first_cycle
   int n_restarts = 0;
   long n_block_solves = 0;
   long n_solved_vectors = 0;
@@ -520,6 +526,12 @@ BlockKrylovSchurResult block_krylov_schur(const Operator& inverse, const SparseM
     if (!done) done = assess(m);
     result.converged = done;
     if (options.on_cycle) options.on_cycle(cycle, n_required_converged, required);
+    if (cycle == 0 && !done && !result.breakdown && options.stop_after_first_cycle &&
+        options.stop_after_first_cycle(theta)) {
+      result.stopped = true;
+      result.theta = theta;
+      return result;
+    }
     const auto clock = block_krylov_detail::Clock::now();
     if (result.converged || result.breakdown || cycle >= options.max_restarts) {
       result.theta.resize(static_cast<Index>(converged.size()));

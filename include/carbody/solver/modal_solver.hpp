@@ -8,10 +8,9 @@
 ///  - a band: counts at both ends; the count at the top comes first when the band holds many
 ///    modes (it sizes the slices) or its cap cannot bind, else it is made after the solve when the
 ///    band's top is reached before mode N + 1;
-///  - shift for the N lowest: estimate, then refine (estimate_shift in modal_solver.cpp): a
-///    loose-tolerance run at a trial σ gives the band the N + 1 lowest modes occupy, σ is placed
-///    from its top as for a band, and the factor is recomputed only when the trial is off by more
-///    than 16× in ω².
+///  - shift for the N lowest: a trial σ, refined only when the first cycle of the run shows it far
+///    below the band the N + 1 lowest modes occupy (shift_for_lowest in modal_solver.cpp): then σ
+///    is placed from that band's top as for a band request and the factor recomputed.
 /// Below: the band solve all requests reduce to (f_low = −∞, top = fmax).
 ///
 /// Method: shift-invert Lanczos — a block Krylov–Schur (block_krylov_schur.hpp; ModalOptions::
@@ -151,8 +150,9 @@ struct ModalResult {
   double shift_omega2 = 0.0;             ///< σ used for shift-invert
   int n_requested = 0;                   ///< modes requested in the final attempt
   int n_attempts = 0;
-  int n_operator_applications = 0;  ///< solves with the factor (vectors), estimate included
-  /// Of those, the loose-tolerance run that estimated the band of an N-lowest request.
+  int n_operator_applications = 0;  ///< solves with the factor (vectors), all runs included
+  /// Of those, the first cycle at the trial shift of an N-lowest request that was dropped when the
+  /// shift was refined (0 when the trial was kept).
   int n_estimate_operator_applications = 0;
   /// The eigensolver used: "block Krylov-Schur, p = 8", "Spectra Lanczos", "dense" or "" (none).
   std::string eigensolver;

@@ -52,7 +52,8 @@ TEST(ModalRequest, TheNLowestWithoutABandAreCertifiedByOneCountInTheGapAboveMode
 
 TEST(ModalRequest, TheNLowestOfAStiffModelAreFoundWhateverTheDefaultBand) {
   // Every mode far above the 25 Hz default band (the lowest at ~80 Hz): the N lowest are still
-  // the N lowest, and the shift is placed from their band, not from 25 Hz.
+  // the N lowest. The trial shift (−(0.1 · 25 Hz)²) is near zero against their band and is
+  // kept: a shift nearer the band would hardly change the convergence and cost a factorisation.
   const int n = 1000;
   const double k = 1e12;
   const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
@@ -63,8 +64,29 @@ TEST(ModalRequest, TheNLowestOfAStiffModelAreFoundWhateverTheDefaultBand) {
   request.n_modes = 8;
   const ModalResult result = solve_modal(K, M, request, quiet());
   expect_modes(result, analytic, 0, 8);
-  // σ = −shift_fraction² ω²_9 of the estimated band (refined: far from the 25 Hz trial).
-  EXPECT_NEAR(result.shift_omega2, -0.01 * analytic[8], 1e-3 * 0.01 * analytic[8]);
+  EXPECT_DOUBLE_EQ(result.shift_omega2, -omega2_of(2.5));
+  EXPECT_EQ(result.n_estimate_operator_applications, 0);
+}
+
+TEST(ModalRequest, TheNLowestOfASoftModelRefineATrialShiftFarBelowThem) {
+  // The 8 lowest modes at 0.02-0.2 Hz, the trial shift at −(2.5 Hz)², ~10⁴ times their ω² below
+  // zero: shift-invert there barely separates them (θ ratios near 1). The first cycle's Ritz
+  // values place σ = −0.01 ω²_9 (their ω²_9 is an upper bound, here ~6x the exact one: |σ| ≥ 0.01
+  // ω²_9), the factor is recomputed there, and the modes are the analytic ones.
+  const int n = 1000;
+  const double k = 1e4;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
+  const SparseMatrix M = test::lumped_mass(n, 1.0);
+  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, 1.0);
+  ASSERT_LT(3.0 * analytic[8], omega2_of(2.5));
+  ModalRequest request;
+  request.n_modes = 8;
+  const ModalResult result = solve_modal(K, M, request, quiet());
+  expect_modes(result, analytic, 0, 8);
+  EXPECT_LE(result.shift_omega2, -0.01 * analytic[8] * (1.0 - 1e-12));
+  EXPECT_GT(result.shift_omega2, -0.01 * omega2_of(2.5));  // moved 100x nearer zero at least
+  EXPECT_GT(result.n_estimate_operator_applications, 0);
+  EXPECT_GT(result.n_operator_applications, result.n_estimate_operator_applications);
 }
 
 TEST(ModalRequest, TheNLowestBelowABandTopThatBindsFirstAreTheBandCertifiedAtItsTop) {
@@ -143,7 +165,10 @@ TEST(ModalRequest, AnEmptyRequestIsTheDefaultBandAndAnInconsistentOneIsAnInputEr
   none.n_modes = 0;
   EXPECT_THROW(solve_modal(chain.K, chain.M, none, quiet()), InputError);
   EXPECT_FALSE(request_problems(inverted).empty());
-  EXPECT_EQ(describe(ModalRequest{{}, 50.0, 12}), "the 12 lowest modes below 50 Hz");
+  ModalRequest lowest_below;
+  lowest_below.f_high_hz = 50.0;
+  lowest_below.n_modes = 12;
+  EXPECT_EQ(describe(lowest_below), "the 12 lowest modes below 50 Hz");
 }
 
 }  // namespace
