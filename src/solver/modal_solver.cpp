@@ -1115,31 +1115,43 @@ void refine_lowest_pairs(const Inverse& inverse, const SparseMatrix& K, const Sp
   pairs.omega2.head(m) = values;
 }
 
-/// A trial shift at least this many times the estimated ω² of the top wanted mode below zero is
+/// A trial shift more than this many times the estimated ω² of the top wanted mode below zero is
 /// refined (shift_for_lowest).
 constexpr double kTrialShiftFarBelow = 3.0;
+/// A trial shift nearer zero than the refined one by more than this factor is refined.
+constexpr double kTrialShiftNearZero = 16.0;
 /// Below this fraction of the trial |σ|, the top wanted ω² is taken as zero (only rigid modes
 /// wanted): the trial is kept.
 constexpr double kRigidFractionOfTrial = 1e-4;
 
 /// Shift for a request of the N lowest modes, whose band is unknown before the solve, from the
-/// first cycle of the run at the trial shift σ_t (run_block's stop_after_first_cycle): its Ritz
+/// first cycle of the run at the trial shift σ_t (run_block's stop_after_first_cycle). Its Ritz
 /// value of the top wanted mode, ω²_N (an upper bound: Ritz θ ≤ θ_N on the wanted side), places
-/// σ = −shift_fraction² ω²_N as for a band request, but the factor is recomputed only when the
-/// trial is far below the band, |σ_t| > kTrialShiftFarBelow · ω²_N. The convergence of the top
-/// wanted mode against the next, 1 − ρ ≈ δ ω²_N / (ω²_{N+1} − σ) (δ its relative gap), makes the
-/// Krylov iterations grow like √(1 + |σ|/ω²_N): at the threshold about twice those at the refined
-/// shift, more than a factorisation costs. Measured (validation/BENCHMARKS.md, the 35k-node box,
-/// the 30 lowest, |σ_t|/ω²_N = 0.62): 23 block solves at the trial against 20 after refactoring,
-/// where the factorisation costs about 15 block solves. Returns σ_t when it is kept (also when ω²_N
-/// < kRigidFractionOfTrial · |σ_t|: only rigid modes wanted, a shift near 0 would make K − σM
-/// nearly singular on a free body, or when the cycle did not reach mode N).
+/// σ = −shift_fraction² ω²_N as for a band request; the factor is recomputed there only when the
+/// trial is off in one of two ways:
+///  - far below the band, |σ_t| > kTrialShiftFarBelow · ω²_N: the convergence of the top wanted
+///    mode against the next, 1 − ρ ≈ δ ω²_N / (ω²_{N+1} − σ) (δ its relative gap), makes the
+///    Krylov iterations grow like √(1 + |σ|/ω²_N), at the threshold about twice those at the
+///    refined shift, more than a factorisation costs. Measured (validation/BENCHMARKS.md, the
+///    35k-node box, the 30 lowest, |σ_t|/ω²_N = 0.62): 23 block solves at the trial against 20
+///    after refactoring, where the factorisation costs about 14 block solves;
+///  - near zero against the band, |σ| > kTrialShiftNearZero · |σ_t|: the rigid and lowest modes
+///    (θ ≤ 1/|σ_t|) then dwarf the top wanted θ_N = 1/(ω²_N − σ_t), and the roundoff floor of the
+///    wanted residuals, relative to the largest θ, rises with θ_1/θ_N — the free plate of
+///    tests/regression (pyn_plate_py_freefree, elastic modes from 6.3 kHz, θ_1/θ_10 ~ 10⁷) is not
+///    converged after three attempts at the 2.5 Hz trial.
+/// Returns σ_t when it is kept (also when ω²_N < kRigidFractionOfTrial · |σ_t|: only rigid modes
+/// wanted, a shift near 0 would make K − σM nearly singular on a free body; or when the cycle did
+/// not reach mode N).
 double shift_for_lowest(double trial, const Eigen::VectorXd& omega2, Index wanted,
                         double shift_fraction) {
   if (wanted < 1 || omega2.size() < wanted) return trial;
   const double top = omega2[wanted - 1];
-  if (!(top > kRigidFractionOfTrial * -trial) || -trial <= kTrialShiftFarBelow * top) return trial;
-  return -shift_fraction * shift_fraction * top;
+  if (!(top > kRigidFractionOfTrial * -trial)) return trial;
+  const double refined = -shift_fraction * shift_fraction * top;
+  const bool far_below = -trial > kTrialShiftFarBelow * top;
+  const bool near_zero = -refined > kTrialShiftNearZero * -trial;
+  return far_below || near_zero ? refined : trial;
 }
 
 /// Drops the `count` lowest pairs (those below the band's lower end) from a finished result.

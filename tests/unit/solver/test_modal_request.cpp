@@ -52,14 +52,33 @@ TEST(ModalRequest, TheNLowestWithoutABandAreCertifiedByOneCountInTheGapAboveMode
 
 TEST(ModalRequest, TheNLowestOfAStiffModelAreFoundWhateverTheDefaultBand) {
   // Every mode far above the 25 Hz default band (the lowest at ~80 Hz): the N lowest are still
-  // the N lowest. The trial shift (−(0.1 · 25 Hz)²) is near zero against their band and is
-  // kept: a shift nearer the band would hardly change the convergence and cost a factorisation.
+  // the N lowest, and the shift is placed from their band (σ = −0.01 ω²_9 from the first cycle's
+  // Ritz values, an upper bound), not from 25 Hz: the trial near zero would leave θ_1/θ_9 large.
   const int n = 1000;
   const double k = 1e12;
   const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
   const SparseMatrix M = test::lumped_mass(n, 1.0);
   const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, 1.0);
   ASSERT_GT(analytic[0], omega2_of(50.0));
+  ModalRequest request;
+  request.n_modes = 8;
+  const ModalResult result = solve_modal(K, M, request, quiet());
+  expect_modes(result, analytic, 0, 8);
+  EXPECT_LE(result.shift_omega2, -0.01 * analytic[8] * (1.0 - 1e-12));
+  EXPECT_GT(result.shift_omega2, -0.01 * analytic[8] * 1.1);
+  EXPECT_GT(result.n_estimate_operator_applications, 0);
+}
+
+TEST(ModalRequest, TheNLowestNearTheTrialShiftKeepIt) {
+  // The 8 lowest modes at 0.23-3.5 Hz (a 1000-DOF chain, k scaled), the trial shift −(2.5 Hz)²:
+  // neither far below their band (|σ| < 3 ω²_9) nor near zero against it (0.01 ω²_9 < 16 |σ|):
+  // one factorisation, the trial kept, the analytic modes.
+  const int n = 1000;
+  const std::vector<double> unit = test::fixed_free_chain_omega2(n, 1.0, 1.0);
+  const double k = omega2_of(3.5) / unit[7];  // mode 8 at 3.5 Hz
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
+  const SparseMatrix M = test::lumped_mass(n, 1.0);
+  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, 1.0);
   ModalRequest request;
   request.n_modes = 8;
   const ModalResult result = solve_modal(K, M, request, quiet());
