@@ -46,6 +46,10 @@ carbody_add_gtest(test_solver LABEL unit
     unit/solver/test_modal_request.cpp
   LIBS carbody::solver)
 
+carbody_add_gtest(test_gmsh_session LABEL regression
+  SOURCES regression/test_gmsh_session.cpp
+  LIBS carbody::io carbody::core Gmsh::Gmsh)
+
 carbody_add_gtest(test_pipeline LABEL regression
   SOURCES
     regression/test_model_file.cpp

@@ -1074,12 +1074,12 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters,
       point_group("secondary_front", {Vec3(params.pivot_x, -b, 0), Vec3(params.pivot_x, b, 0)});
 
       phase = "meshing";
-      gmsh::option::setNumber("Mesh.Algorithm",
-                              6);  // Frontal-Delaunay for the gables (8 crashes on 4.8)
-      gmsh::option::setNumber("Mesh.RecombineAll", 1);
-      gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // blossom
-      gmsh::option::setNumber("Mesh.ElementOrder", 1);
-      gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+      session.set_number("Mesh.Algorithm",
+                         6);  // Frontal-Delaunay for the gables (8 crashes on 4.8)
+      session.set_number("Mesh.RecombineAll", 1);
+      session.set_number("Mesh.RecombinationAlgorithm", 1);  // blossom
+      session.set_number("Mesh.ElementOrder", 1);
+      session.set_number("Mesh.MeshSizeMax", h);
       gmsh::model::mesh::generate(2);
 
       // Node coordinates and the largest node / element tags.
@@ -1201,9 +1201,9 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters,
           static_cast<long>(used_nodes.size()) + 8L * static_cast<long>(params.equipment.size());
 
       phase = "writing " + summary.mesh_path;
-      gmsh::option::setNumber("Mesh.MshFileVersion", params.msh_version);
-      gmsh::option::setNumber("Mesh.Binary", options.binary ? 1 : 0);
-      gmsh::option::setNumber("Mesh.SaveAll", 0);
+      session.set_number("Mesh.MshFileVersion", params.msh_version);
+      session.set_number("Mesh.Binary", options.binary ? 1 : 0);
+      session.set_number("Mesh.SaveAll", 0);
       // Atomic like every output: a temporary name with the same extension (Gmsh picks the format
       // from it), renamed over the target once complete.
       const std::string temporary =

@@ -47,6 +47,7 @@ Mesh read_gmsh_mesh(const std::string& path) {
   // libgmsh trusts the counts and tags of a .msh file; a malformed one must not reach it.
   if (!geometry) check_msh_file(path);
   GmshSession session;
+  if (geometry) session.finalize_at_end();
   try {
     gmsh::open(path);
   } catch (...) {
