@@ -134,6 +134,10 @@ add_library(carbody_solver
   src/solver/cholmod_shift_invert.cpp
   src/solver/sturm_count.cpp
   src/solver/modal_solver.cpp
+  src/solver/modal_pairs.cpp
+  src/solver/krylov_runs.cpp
+  src/solver/band_plan.cpp
+  src/solver/spectrum_slicing.cpp
 )
 add_library(carbody::solver ALIAS carbody_solver)
 target_link_libraries(carbody_solver PUBLIC carbody_core Spectra::Spectra SuiteSparse::CHOLMOD
