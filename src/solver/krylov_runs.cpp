@@ -14,8 +14,9 @@ Eigen::VectorXd start_vector(Index n, unsigned seed) {
 }
 
 std::string eigensolver_name(const ModalOptions& options) {
-  return options.block_size > 0 ? "block Krylov-Schur, p = " + std::to_string(options.block_size)
-                                : std::string("Spectra Lanczos");
+  return options.krylov == KrylovMethod::BlockKrylovSchur
+             ? "block Krylov-Schur, p = " + std::to_string(options.block_size)
+             : std::string("Spectra Lanczos");
 }
 
 Index block_basis_columns(Index nev, Index p, Index n, double max_basis_gb) {

@@ -50,13 +50,13 @@
 ///     inertia is the count ν(b_k) that certifies the slice below it; each slice is certified by
 ///     ν(b_{k+1}) − ν(b_k) and the last boundary is fmax (count N), so the certificate is the same
 ///     as above. Inside a slice the eigensolver is the block Krylov–Schur of block_krylov_schur.hpp
-///     (block solves; ModalOptions::block_size) or Spectra (block_size = 0).
+///     (block solves; ModalOptions::block_size) or Spectra (ModalOptions::krylov).
 ///  7. Eigensolver: the block Krylov–Schur of block_krylov_schur.hpp (block solves of
 ///     ModalOptions::block_size vectors, basis bounded by max_basis_gb) on the single shift as in
-///     the slices; Spectra's single-vector Lanczos with block_size = 0, and as the fallback when
-///     the block basis would not fit in a small space. The factor is freed before the final
-///     residual check; the returned modes are moved, not copied (n × N is 2.4 GB at 3.7M DOF and
-///     80 modes).
+///     the slices; Spectra's single-vector Lanczos with KrylovMethod::SpectraLanczos, and as the
+///     fallback when the block basis would not fit in a small space. The factor is freed before the
+///     final residual check; the returned modes are moved, not copied (n × N is 2.4 GB at 3.7M DOF
+///     and 80 modes).
 /// Limitations: each slice boundary costs one MUMPS factorisation, so the sliced solve wall is
 /// ≳ (number of slices + 1) factorisations; the modes found are held in memory (n × N), as in the
 /// result.
@@ -261,9 +261,9 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
              "positive definite for a free-free model)");
   CARBODY_REQUIRE(options.tolerance > 0.0 && options.tolerance < 1.0,
                   "solve_modal: tolerance = " << options.tolerance << " must be in (0, 1)");
-  CARBODY_REQUIRE(options.block_size >= 0,
+  CARBODY_REQUIRE(options.krylov != KrylovMethod::BlockKrylovSchur || options.block_size >= 1,
                   "solve_modal: block_size = " << options.block_size
-                                               << " must be >= 0 (0 = single-vector Lanczos)");
+                                               << " must be >= 1 for the block Krylov-Schur");
   CARBODY_REQUIRE(
       options.slice_modes >= 0,
       "solve_modal: slice_modes = " << options.slice_modes << " must be >= 0 (0 = automatic)");
@@ -646,7 +646,7 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     // more than half the DOFs) the block iteration runs into rank-deficient blocks while
     // Spectra's smaller single-vector basis is exact to roundoff.
     const bool block_fits =
-        options.block_size > 0 &&
+        options.krylov == KrylovMethod::BlockKrylovSchur &&
         2 * (block_basis_columns(nev, options.block_size, n, options.max_basis_gb) +
              options.block_size + n_locked) <=
             n;
@@ -687,7 +687,7 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
       run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
     }
     if (!use_block || run.no_room) {
-      if (options.block_size > 0) spectra_fallback = true;
+      if (options.krylov == KrylovMethod::BlockKrylovSchur) spectra_fallback = true;
       // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).
       DeflatedShiftInvert<CholmodShiftInvert> deflated(inverse, M, locked.modes, sigma);
       Eigen::VectorXd start = start_vector(n, seed);

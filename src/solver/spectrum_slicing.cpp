@@ -97,7 +97,7 @@ ModalResult solve_sliced(const SparseMatrix& K, const SparseMatrix& M, const Mod
     Eigen::VectorXd start = start_vector(n, seed);
     const long solves_before = solves();
     LanczosRun run;
-    if (options.block_size > 0) {
+    if (options.krylov == KrylovMethod::BlockKrylovSchur) {
       // Block Krylov–Schur: the wanted side is above the shift (θ > 0 ⇔ ω² > σ), the modes below
       // b_k are already certified.
       // All nev must converge here: the modes beyond the target place the next slice boundary.

@@ -12,7 +12,7 @@
 /// reported (`ref_analyse_s`, `ref_factorize_s`); peak RSS is read (getrusage) before that step.
 /// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR] [--prims]
 ///        [--block P] [--tolerance T] [--basis-gb G] [--no-ref]
-///   --block P: ModalOptions::block_size (0 = Spectra's single-vector Lanczos).
+///   --block P: ModalOptions::block_size (0 = KrylovMethod::SpectraLanczos, single-vector).
 ///   --tolerance T: ModalOptions::tolerance (Krylov convergence, relative to θ).
 ///   --basis-gb G: ModalOptions::max_basis_gb (the block Krylov basis cap).
 ///   --no-ref: skip the reference factorisations (at millions of DOF they add two factorisations
@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
     options.shift_fraction = model.analysis.shift_fraction;
     options.allow_slicing = !single;
     options.slice_modes = slice_modes;
-    if (block_size >= 0) options.block_size = block_size;
+    if (block_size > 0) options.block_size = block_size;
+    if (block_size == 0) options.krylov = KrylovMethod::SpectraLanczos;
     if (tolerance > 0.0) options.tolerance = tolerance;
     if (basis_gb > 0.0) options.max_basis_gb = basis_gb;
     options.verbose = true;
@@ -235,9 +236,10 @@ int main(int argc, char** argv) {
         path.c_str(), single ? "true" : "false", model.mesh.n_nodes(),
         static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
         read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm,
-        timings.verification, options.block_size, solve_s, post_s, output_s, rss_gb, ref_first_s,
-        ref_factorize_s, lnz, reference_run ? "true" : "false", slices.str().c_str(),
-        message.c_str());
+        timings.verification,
+        options.krylov == KrylovMethod::BlockKrylovSchur ? options.block_size : 0, solve_s, post_s,
+        output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, reference_run ? "true" : "false",
+        slices.str().c_str(), message.c_str());
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "solver_bench: " << error.what() << "\n";

@@ -14,7 +14,7 @@
 /// Below: the band solve all requests reduce to (f_low = −∞, top = fmax).
 ///
 /// Method: shift-invert Lanczos — a block Krylov–Schur (block_krylov_schur.hpp; ModalOptions::
-/// block_size, default) or Spectra's SymGEigsShiftSolver (block_size = 0) — on a CHOLMOD
+/// krylov, default) or Spectra's SymGEigsShiftSolver (KrylovMethod::SpectraLanczos) — on a CHOLMOD
 /// supernodal LLᵀ of K − σM.
 /// σ < 0 so that K − σM is SPD also for a free-free (singular K) model. Trap (STYLE.md):
 /// shift-invert at σ = 0 on a free model fails or invents modes. Band coverage: the number of
@@ -30,7 +30,7 @@
 /// ~1.5 slices (ModalOptions::slice_modes), the band is cut into slices (b_k, b_{k+1}], each solved
 /// by its own shift-invert Lanczos with a basis sized for the slice, not for N:
 ///  - the eigensolver in a slice is a block Krylov–Schur (block_krylov_schur.hpp, block solves of
-///    block_size vectors) or, with block_size = 0, Spectra's single-vector Lanczos;
+///    block_size vectors) or, with KrylovMethod::SpectraLanczos, Spectra's single-vector Lanczos;
 ///  - slice 1 uses the CHOLMOD LLᵀ at σ₀ < 0 as above;
 ///  - every later slice uses σ_k = b_k, a boundary placed in a gap of the modes already found, and
 ///    the MUMPS LDLᵀ of the indefinite K − b_k M (MumpsShiftInvert): one factorisation gives both
@@ -50,6 +50,12 @@
 #include <vector>
 
 namespace carbody {
+
+/// The Krylov eigensolver of the modal solver (ModalOptions::krylov).
+enum class KrylovMethod {
+  BlockKrylovSchur,  ///< block_krylov_schur.hpp, ModalOptions::block_size vectors per block solve
+  SpectraLanczos,    ///< Spectra's SymGEigsShiftSolver, single-vector shift-invert Lanczos
+};
 
 struct ModalOptions {
   /// The band of solve_modal_band only ([−∞, fmax_hz], at most max_modes modes); solve_modal
@@ -72,11 +78,12 @@ struct ModalOptions {
   bool allow_slicing = true;
   /// Modes certified per slice; 0 = automatic (modal_solver.cpp, kAutoSliceModes).
   int slice_modes = 0;
-  /// Eigensolver (single shift and inside every slice): 0 = Spectra's single-vector shift-invert
-  /// Lanczos (one triangular solve per step); p > 0 = block Krylov–Schur (block_krylov_schur.hpp)
-  /// with p-vector block solves, which cost several times less per vector (94k-DOF shell box,
-  /// 222 modes, one shared-machine run: 173 s against 248 s; validation/BENCHMARKS.md).
-  int block_size = 8;
+  /// Krylov eigensolver (single shift and inside every slice). The block Krylov–Schur's p-vector
+  /// block solves cost several times less per vector than Spectra's one triangular solve per step
+  /// (94k-DOF shell box, 222 modes, one shared-machine run: 173 s against 248 s;
+  /// validation/BENCHMARKS.md). Spectra is also the fallback when the block basis does not fit.
+  KrylovMethod krylov = KrylovMethod::BlockKrylovSchur;
+  int block_size = 8;  ///< vectors per block solve of the block Krylov–Schur (≥ 1)
   /// Upper bound on the block Krylov basis [GB] (n × (ncv + p) doubles): at millions of DOF the
   /// basis is sized by memory, not by 2 × the mode count (modal_solver.cpp, block_basis_columns).
   double max_basis_gb = 4.0;

@@ -77,9 +77,9 @@ TEST(ModalSolver, FixedFreeChain1000DofBandMatchesAnalytic) {
 }
 
 TEST(ModalSolver, EveryEigensolverAndAMemoryBoundBasisGiveTheAnalyticBand) {
-  // The single-shift band through Spectra (block_size 0) and the block Krylov–Schur with blocks
-  // of 1, 4 and 16, and with a basis capped by max_basis_gb down to its floor nev + 2p: the same
-  // 30 analytic eigenvalues, certified.
+  // The single-shift band through Spectra (block size 0 below) and the block Krylov–Schur with
+  // blocks of 1, 4 and 16, and with a basis capped by max_basis_gb down to its floor nev + 2p: the
+  // same 30 analytic eigenvalues, certified.
   const int n = 1000;
   const double k = 1e6, m = 1.0;
   const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
@@ -93,7 +93,11 @@ TEST(ModalSolver, EveryEigensolverAndAMemoryBoundBasisGiveTheAnalyticBand) {
   for (const Variant variant :
        {Variant{0, 4.0}, Variant{1, 4.0}, Variant{4, 4.0}, Variant{16, 4.0}, Variant{4, 1e-9}}) {
     ModalOptions options = quiet_options(fmax);
-    options.block_size = variant.block_size;
+    if (variant.block_size > 0) {
+      options.block_size = variant.block_size;
+    } else {
+      options.krylov = KrylovMethod::SpectraLanczos;
+    }
     options.max_basis_gb = variant.max_basis_gb;
     const ModalResult result = solve_modal_band(K, M, options);
     SCOPED_TRACE("block_size " + std::to_string(variant.block_size) + ", max_basis_gb " +
@@ -406,11 +410,11 @@ TEST(ModalSolver, NonConvergenceIsAStatusNotAnException) {
 TEST(ModalSolver, MissingCopiesWithoutRetryAreASturmMismatch) {
   // Without retries the single Lanczos run misses copies of the 20-fold eigenvalue (roundoff alone
   // has to create them); the certificate must catch it and name both numbers. Single-vector
-  // Lanczos (block_size = 0): a block of 8 resolves copies 8 at a time.
+  // Lanczos (KrylovMethod::SpectraLanczos): a block of 8 resolves copies 8 at a time.
   const TwentyFoldCluster problem;
   ModalOptions options = quiet_options(problem.fmax_hz);
   options.max_attempts = 1;
-  options.block_size = 0;
+  options.krylov = KrylovMethod::SpectraLanczos;
   const ModalResult result = solve_modal_band(problem.K, problem.M, options);
   if (result.status == ModalStatus::Converged) {
     GTEST_SKIP() << "this Lanczos run resolved all 40 copies at once: no mismatch to report";

@@ -28,7 +28,11 @@ class SpectrumSlicing : public ::testing::TestWithParam<int> {
 
 ModalOptions sliced_options(double fmax_hz, int slice_modes) {
   ModalOptions options;
-  options.block_size = g_block_size;
+  if (g_block_size > 0) {
+    options.block_size = g_block_size;
+  } else {
+    options.krylov = KrylovMethod::SpectraLanczos;
+  }
   options.fmax_hz = fmax_hz;
   options.verbose = false;
   options.slice_modes = slice_modes;
@@ -361,8 +365,11 @@ TEST(SpectrumSlicingOptions, SliceAndBlockOptionsAreValidated) {
   const SparseMatrix M = test::lumped_mass(10, 1.0);
   EXPECT_THROW(solve_modal_band(K, M, sliced_options(1.0, -1)), InputError);
   ModalOptions options = sliced_options(1.0, 0);
-  options.block_size = -2;
-  EXPECT_THROW(solve_modal_band(K, M, options), InputError);
+  options.krylov = KrylovMethod::BlockKrylovSchur;
+  for (const int block_size : {-2, 0}) {
+    options.block_size = block_size;
+    EXPECT_THROW(solve_modal_band(K, M, options), InputError) << "block_size " << block_size;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(LanczosKind, SpectrumSlicing, ::testing::Values(0, 8),
