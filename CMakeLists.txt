@@ -137,6 +137,7 @@ add_library(carbody_solver
   src/solver/modal_pairs.cpp
   src/solver/krylov_runs.cpp
   src/solver/band_plan.cpp
+  src/solver/certificate.cpp
   src/solver/spectrum_slicing.cpp
 )
 add_library(carbody::solver ALIAS carbody_solver)

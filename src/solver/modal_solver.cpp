@@ -76,6 +76,7 @@
 #include <vector>
 
 #include "band_plan.hpp"
+#include "certificate.hpp"
 #include "krylov_runs.hpp"
 #include "modal_pairs.hpp"
 #include "spectrum_slicing.hpp"
@@ -170,8 +171,6 @@ void refine_lowest_pairs(const Inverse& inverse, const SparseMatrix& K, const Sp
   pairs.modes.leftCols(m) = X;
   pairs.omega2.head(m) = values;
 }
-
-enum class Verdict { Certified, Missing, Contradiction };
 
 /// A trial shift more than this many times the estimated ω² of the top wanted mode below zero is
 /// refined (shift_for_lowest).
@@ -274,7 +273,6 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
 
   const ProgressLog log(options.verbose);
   const Index n = K.rows();
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
   ModalResult result;
   result.request = request;
@@ -409,157 +407,21 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   EigenPairs locked;
   locked.modes.resize(n, 0);
   EigenPairs accepted;  // certified pairs (sorted)
-  Index accepted_count = 0;
   Verdict verdict = Verdict::Missing;
   bool last_run_converged = true;
   bool saw_non_finite = false;
-  std::string failure;
-  double certified_shift = plan.omega2_high;
-  int certified_count = plan.n_band;
-  Index missing = plan.wanted;
-  std::optional<SturmCountResult> top_count;  // the count at ω²_high, once made
-  bool band_bound = false;                    // the band's top, not the count, ended the request
-  Index certified_gap_below = 0;              // the certificate's count lies above this mode
+  Certifier certifier(plan, request.f_high_hz.has_value(), n, counted_sturm, null_pivot_note, log,
+                      notes);
+  auto certify = [&](const EigenPairs& pairs) { return certifier.apply(pairs, sigma); };
+  // The certificate's outcome, by the names of the steps below.
+  const Index& accepted_count = certifier.accepted_count;
+  const double& certified_shift = certifier.certified_shift;
+  const int& certified_count = certifier.certified_count;
+  const bool& band_bound = certifier.band_bound;
+  const Index& certified_gap_below = certifier.certified_gap_below;
+  std::string& failure = certifier.failure;
+  const Index& missing = certifier.missing;
 
-  // Applies the certificate to a sorted set of pairs (BandPlan).
-  auto certify = [&](const EigenPairs& pairs) -> Verdict {
-    Index below_top = 0;
-    while (below_top < pairs.size() && pairs.omega2[below_top] <= plan.omega2_high) ++below_top;
-    const bool top_first = !plan.band_counted && request.f_high_hz && below_top < pairs.size() &&
-                           below_top <= plan.k_max;
-    if (!plan.gap || top_first) {
-      // Band: the modes found up to ω²_high must number ν(ω²_high).
-      if (!plan.band_counted && !top_count) {
-        SturmCountResult count;
-        if (!counted_sturm(plan.omega2_high, count)) {
-          failure = "Sturm count at the band's upper end failed: " + count.message;
-          return Verdict::Contradiction;
-        }
-        null_pivot_note(count, "band's upper end");
-        top_count = count;
-      }
-      const int band_count = plan.band_counted ? plan.n_band : top_count->negative_pivots;
-      log("certificate: ", below_top, " modes with f <= ", plan.f_high_hz(), " Hz, Sturm count ",
-          band_count);
-      accepted_count = below_top;
-      certified_shift = plan.omega2_high;
-      certified_count = band_count;
-      band_bound = true;
-      if (below_top == band_count) return Verdict::Certified;
-      std::ostringstream message;
-      message << "Sturm mismatch: " << below_top << " modes found with f <= " << plan.f_high_hz()
-              << " Hz, Sturm count " << band_count << ".";
-      failure = message.str();
-      missing = band_count - below_top;
-      return below_top < band_count ? Verdict::Missing : Verdict::Contradiction;
-    }
-    band_bound = false;
-    const Index k_max = plan.k_max;
-    if (k_max >= n) {
-      // Every mode of the model is wanted: there is no gap above the last one; the count at +∞
-      // is n by definition, and n pairs that pass the checks are all of them.
-      accepted_count = std::min(pairs.size(), n);
-      certified_shift = kInfinity;
-      certified_count = static_cast<int>(n);
-      if (pairs.size() >= n) return Verdict::Certified;
-      missing = n - pairs.size();
-      failure = "only " + std::to_string(pairs.size()) + " of the model's " + std::to_string(n) +
-                " modes converged.";
-      return Verdict::Missing;
-    }
-    if (pairs.size() < k_max + 1) {
-      missing = k_max + 1 - pairs.size();
-      accepted_count = std::min(pairs.size(), k_max);  // returned uncertified if retries run out
-      std::ostringstream message;
-      message << "only " << pairs.size() << " converged modes, " << k_max + 1
-              << " needed to place the Sturm count above mode " << k_max << ".";
-      failure = message.str();
-      return Verdict::Missing;
-    }
-    // Back off below a repeated eigenvalue that the count would split (kClusterRelativeGap).
-    Index k = k_max;
-    auto same_eigenvalue = [&](Index upper) {  // λ_upper and λ_upper+1 (1-based) coincide
-      const double lower_value = pairs.omega2[upper - 1];
-      const double upper_value = pairs.omega2[upper];
-      const double scale =
-          std::max({std::abs(lower_value), std::abs(upper_value), std::abs(sigma)});
-      return upper_value - lower_value <= kClusterRelativeGap * scale;
-    };
-    // A cap (max_modes) inside a repeated eigenvalue backs off below it (further down), unless the
-    // cluster is the lowest one asked for (max_modes 3 on a free body: the six rigid modes),
-    // where nothing would be left; a count N, and such a cap, go above the cluster instead.
-    Index below_cluster = k;
-    while (below_cluster > plan.count_low && same_eigenvalue(below_cluster)) --below_cluster;
-    if (same_eigenvalue(k) && (!plan.cap_is_max_modes || below_cluster == plan.count_low)) {
-      // Mode N is one copy of a repeated eigenvalue: the count goes above the whole cluster and N
-      // of its copies are reported (as asked; which copies is immaterial, they span one
-      // eigenspace with the rest of the cluster).
-      Index top = k;
-      while (top + 1 < pairs.size() && same_eigenvalue(top)) ++top;
-      if (top + 1 >= pairs.size() && same_eigenvalue(top)) {
-        missing = std::max<Index>(4, top - k_max);
-        accepted_count = k_max;
-        failure = "mode " + std::to_string(k_max) +
-                  " is in a repeated eigenvalue whose end was not reached by the converged modes.";
-        return Verdict::Missing;
-      }
-      const double midpoint = 0.5 * (pairs.omega2[top - 1] + pairs.omega2[top]);
-      SturmCountResult above;
-      if (!counted_sturm(midpoint, above)) {
-        failure = "Sturm count above the repeated eigenvalue failed: " + above.message;
-        return Verdict::Contradiction;
-      }
-      log("Sturm count at ", frequency_hz(midpoint),
-          " Hz (above the repeated eigenvalue, between "
-          "modes ",
-          top, " and ", top + 1, "): ", above.negative_pivots);
-      certified_shift = midpoint;
-      certified_count = above.negative_pivots;
-      accepted_count = k_max;
-      certified_gap_below = top;
-      if (above.negative_pivots == top) {
-        notes += " Mode " + std::to_string(k_max - plan.count_low) +
-                 " is one copy of a repeated eigenvalue (modes up to " +
-                 std::to_string(top - plan.count_low) +
-                 "): the count is taken above it and the modes asked for are reported.";
-        return Verdict::Certified;
-      }
-      std::ostringstream message;
-      message << "Sturm mismatch: " << top << " modes found below " << frequency_hz(midpoint)
-              << " Hz, Sturm count " << above.negative_pivots << ".";
-      failure = message.str();
-      missing = above.negative_pivots - top;
-      return above.negative_pivots > top ? Verdict::Missing : Verdict::Contradiction;
-    }
-    k = below_cluster;
-    const double midpoint = 0.5 * (pairs.omega2[k - 1] + pairs.omega2[k]);
-    SturmCountResult mid_count;
-    if (!counted_sturm(midpoint, mid_count)) {
-      failure = "Sturm count between modes " + std::to_string(k) + " and " + std::to_string(k + 1) +
-                " failed: " + mid_count.message;
-      return Verdict::Contradiction;
-    }
-    log("Sturm count at ", frequency_hz(midpoint), " Hz (between modes ", k, " and ", k + 1,
-        "): ", mid_count.negative_pivots);
-    certified_shift = midpoint;
-    certified_count = mid_count.negative_pivots;
-    accepted_count = k;
-    certified_gap_below = k;
-    if (mid_count.negative_pivots == k) {
-      if (k < k_max) {
-        notes += " The mode count " + std::to_string(k_max - plan.count_low) +
-                 " splits a repeated eigenvalue: " + std::to_string(k - plan.count_low) +
-                 " modes reported.";
-      }
-      return Verdict::Certified;
-    }
-    std::ostringstream message;
-    message << "Sturm mismatch: " << k << " modes found below " << frequency_hz(midpoint)
-            << " Hz, Sturm count " << mid_count.negative_pivots << ".";
-    failure = message.str();
-    missing = mid_count.negative_pivots - k;
-    return mid_count.negative_pivots > k ? Verdict::Missing : Verdict::Contradiction;
-  };
   bool used_dense = false;
   bool block_failed = false;      // a block Krylov–Schur run failed: retries use Spectra
   bool spectra_fallback = false;  // Spectra ran although a block size was asked for
@@ -656,16 +518,16 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     if (use_block && attempt == 1 && !shift_from_band) {
       // The N lowest: the first cycle at the trial shift decides whether to refactorise.
       double refined = sigma;
-      run = run_block(
-          inverse, M, locked.modes, nev, need, sigma, seed, options, log,
-          [&](const Eigen::VectorXd& omega2) {
-            refined = shift_for_lowest(sigma, omega2, plan.wanted, options.shift_fraction);
-            if (refined != sigma) {
-              log("first cycle: the ", plan.wanted, " lowest modes up to about ",
-                  frequency_hz(omega2[plan.wanted - 1]), " Hz, far above the trial shift");
-            }
-            return refined != sigma;
-          });
+      run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log,
+                      [&](const Eigen::VectorXd& omega2) {
+                        refined =
+                            shift_for_lowest(sigma, omega2, plan.wanted, options.shift_fraction);
+                        if (refined != sigma) {
+                          log("first cycle: the ", plan.wanted, " lowest modes up to about ",
+                              frequency_hz(omega2[plan.wanted - 1]), " Hz, the trial shift is off");
+                        }
+                        return refined != sigma;
+                      });
       if (run.stopped) {
         result.timings.lanczos += run.lanczos_seconds;
         result.n_estimate_operator_applications = static_cast<int>(inverse.n_solves());

@@ -1,0 +1,61 @@
+#pragma once
+/// The Sturm certificate of the single-shift solve (modal_solver.hpp; private to src/solver/):
+/// applied to the sorted pairs computed so far, it makes the counts the plan needs — at the band's
+/// top, or in the gap above mode k_max (above a repeated eigenvalue the gap would split) — and says
+/// whether the pairs are certified, some are missing (a retry can find them) or the counts
+/// contradict the pairs. Its outcome fields describe the last application.
+#include <carbody/solver/sturm_count.hpp>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "band_plan.hpp"
+#include "modal_pairs.hpp"
+
+namespace carbody::modal_detail {
+
+enum class Verdict { Certified, Missing, Contradiction };
+
+struct Certifier {
+  /// A Sturm count at `shift` (timed by the caller); false when the factorisation failed.
+  using CountFunction = std::function<bool(double shift, SturmCountResult& count)>;
+  /// Adds a note when a count had null pivots (`where` names the point).
+  using NoteFunction = std::function<void(const SturmCountResult& count, const char* where)>;
+
+  Certifier(const BandPlan& plan, bool has_top, Index n, CountFunction counted_sturm,
+            NoteFunction null_pivot_note, const ProgressLog& log, std::string& notes)
+      : plan(plan),
+        has_top(has_top),
+        n(n),
+        counted_sturm(std::move(counted_sturm)),
+        null_pivot_note(std::move(null_pivot_note)),
+        log(log),
+        notes(notes),
+        certified_shift(plan.omega2_high),
+        certified_count(plan.n_band),
+        missing(plan.wanted) {}
+
+  const BandPlan& plan;
+  bool has_top;  ///< the request has a band top (f_high)
+  Index n;       ///< equations
+  CountFunction counted_sturm;
+  NoteFunction null_pivot_note;
+  const ProgressLog& log;
+  std::string& notes;  ///< the result's notes, appended to
+
+  // Outcome of the last apply().
+  Index accepted_count = 0;       ///< pairs reported (the lowest of the set)
+  double certified_shift;         ///< where the certifying count was taken [rad²/s²]
+  int certified_count;            ///< that count
+  bool band_bound = false;        ///< the band's top, not the count N, ended the request
+  Index certified_gap_below = 0;  ///< the certificate's count lies above this mode
+  std::string failure;            ///< why not certified
+  Index missing;                  ///< modes a retry must find at least
+  std::optional<SturmCountResult> top_count;  ///< the count at ω²_high, once made
+
+  /// `sigma`: the shift of the solve, the scale of "one repeated eigenvalue" near zero.
+  Verdict apply(const EigenPairs& pairs, double sigma);
+};
+
+}  // namespace carbody::modal_detail
