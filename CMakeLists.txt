@@ -67,6 +67,7 @@ add_library(carbody_core
   src/core/file_system.cpp
   src/core/huge_pages.cpp
   src/core/modal_request.cpp
+  src/core/modal_result.cpp
   src/core/limits.cpp
   src/core/process_memory.cpp
   src/core/rigid_offset.cpp
@@ -155,7 +156,7 @@ add_library(carbody_post
   src/post/eigen_sensitivity.cpp
 )
 add_library(carbody::post ALIAS carbody_post)
-target_link_libraries(carbody_post PUBLIC carbody_assembly carbody_solver PRIVATE carbody_warnings)
+target_link_libraries(carbody_post PUBLIC carbody_assembly PRIVATE carbody_warnings)
 
 # --- io: Gmsh mesh reader, YAML model file, outputs -----------------------------------------------
 add_library(carbody_io
@@ -174,7 +175,7 @@ add_library(carbody_io
   src/io/test_modes_csv.cpp
 )
 add_library(carbody::io ALIAS carbody_io)
-target_link_libraries(carbody_io PUBLIC carbody_assembly carbody_post carbody_solver carbody_quality
+target_link_libraries(carbody_io PUBLIC carbody_assembly carbody_post carbody_quality
                       PRIVATE Gmsh::Gmsh carbody_yaml nlohmann_json::nlohmann_json VTK::IOXML VTK::CommonCore
                               VTK::CommonDataModel Threads::Threads carbody_warnings)
 

@@ -13,6 +13,7 @@
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/post/rigid_basis.hpp>
 #include <carbody/quality/quality_output.hpp>
+#include <carbody/solver/modal_solver.hpp>
 #include <cctype>
 #include <cmath>
 #include <filesystem>

@@ -1,11 +1,11 @@
 #pragma once
 /// Outputs of `carbody solve`: DIR/modes.csv, DIR/summary.json and the table on stdout.
 /// Files are written atomically (core/atomic_file.hpp).
+#include <carbody/core/modal_result.hpp>
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/post/mass_properties.hpp>
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/post/mode_labels.hpp>
-#include <carbody/solver/modal_solver.hpp>
 #include <map>
 #include <memory>
 #include <ostream>

@@ -1,8 +1,8 @@
 #pragma once
 /// Quantities derived from computed modes: rigid-body fields, participation factors and effective
 /// masses, and the rigid-mode check of a free (or partly free) model.
+#include <carbody/core/modal_result.hpp>
 #include <carbody/dof/dof_map.hpp>
-#include <carbody/solver/modal_solver.hpp>
 #include <string>
 
 namespace carbody {

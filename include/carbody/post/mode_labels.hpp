@@ -39,9 +39,9 @@
 /// Limitation: assumes a car body elongated along global x; labels of strongly coupled modes pick
 /// the dominant mechanism and report its fraction.
 #include <array>
+#include <carbody/core/modal_result.hpp>
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/model/model.hpp>
-#include <carbody/solver/modal_solver.hpp>
 #include <string>
 #include <vector>
 

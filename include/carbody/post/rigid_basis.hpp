@@ -18,8 +18,8 @@
 /// shift-invert residual is bounded by Σ_k |Q_ki| ρ_k (one eigenvalue to roundoff), their
 /// relative residual is recomputed.
 /// Limitation: the rigid modes must be the leading ones (ascending ω²), as the solver returns them.
+#include <carbody/core/modal_result.hpp>
 #include <carbody/core/types.hpp>
-#include <carbody/solver/modal_solver.hpp>
 
 namespace carbody {
 
