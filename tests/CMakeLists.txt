@@ -23,6 +23,7 @@ carbody_add_gtest(test_core LABEL unit
     unit/dof/test_dof_map.cpp
     unit/assembly/test_assembler.cpp
     unit/core/test_products.cpp
+    unit/core/test_atomic_file.cpp
     unit/post/test_mode_correlation.cpp
     unit/post/test_eigen_sensitivity.cpp
   LIBS carbody::assembly carbody::post)

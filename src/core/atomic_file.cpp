@@ -59,6 +59,17 @@ void write_file_atomically(const std::string& path,
                                                                    << "': " << error.message());
 }
 
+void write_path_atomically(const std::string& path,
+                           const std::function<void(const std::string& temporary)>& write,
+                           const std::string& temporary_extension) {
+  TemporaryFile temporary(path + ".tmp." + std::to_string(::getpid()) + temporary_extension);
+  write(temporary.path());
+  std::error_code error;
+  CARBODY_REQUIRE(temporary.commit(path, error), "cannot rename '" << temporary.path() << "' to '"
+                                                                   << path
+                                                                   << "': " << error.message());
+}
+
 void check_output_directory(const std::string& directory) {
   namespace fs = std::filesystem;
   CARBODY_REQUIRE(!directory.empty(), "--out '': the output directory name is empty");

@@ -1,5 +1,4 @@
 #include <gmsh.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <carbody/core/atomic_file.hpp>
@@ -1204,17 +1203,9 @@ CoachMeshSummary generate_coach(const CoachParameters& parameters,
       session.set_number("Mesh.MshFileVersion", params.msh_version);
       session.set_number("Mesh.Binary", options.binary ? 1 : 0);
       session.set_number("Mesh.SaveAll", 0);
-      // Atomic like every output: a temporary name with the same extension (Gmsh picks the format
-      // from it), renamed over the target once complete.
-      const std::string temporary =
-          summary.mesh_path + ".tmp." + std::to_string(::getpid()) + ".msh";
-      gmsh::write(temporary);
-      std::error_code rename_error;
-      std::filesystem::rename(temporary, summary.mesh_path, rename_error);
-      if (rename_error) {
-        std::filesystem::remove(temporary, rename_error);
-        throw NumericalError(summary.mesh_path + ": cannot replace the mesh file");
-      }
+      // Atomic like every output; the temporary keeps the extension, Gmsh picks the format by it.
+      write_path_atomically(
+          summary.mesh_path, [](const std::string& temporary) { gmsh::write(temporary); }, ".msh");
     } catch (const InputError&) {
       throw;
     } catch (...) {

@@ -1,4 +1,3 @@
-#include <unistd.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
@@ -245,35 +244,27 @@ vtkSmartPointer<vtkUnstructuredGrid> build_grid(const Mesh& mesh, const CellTabl
 /// 149 MB (ParaView ≥ 5.5 / VTK ≥ 8.1 read both).
 enum class Compression { ZLibFastest, LZ4 };
 
-/// Writes `grid` to `path` through a temporary file and a rename (core/atomic_file.hpp contract).
+/// Writes `grid` to `path` through a temporary file and a rename (core/atomic_file.hpp).
 void write_grid_atomically(vtkUnstructuredGrid* grid, const std::string& path,
                            Compression compression) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetInputData(grid);
-  writer->SetFileName(temporary.c_str());
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();  // raw binary, not base64
-  if (compression == Compression::LZ4) {
-    writer->SetCompressorTypeToLZ4();
-  } else {
-    writer->SetCompressorTypeToZLib();
-    writer->SetCompressionLevel(1);
-  }
-  writer->SetHeaderTypeToUInt64();  // blocks of arrays larger than 4 GB stay addressable
-  writer->SetIdTypeToInt32();       // connectivity and offsets: half the size of vtkIdType
-  const int written = writer->Write();
-  std::error_code ignored;
-  if (written != 1 || writer->GetErrorCode() != 0) {
-    fs::remove(temporary, ignored);
-    throw NumericalError("VTK could not write '" + temporary + "' (disk full or no permission?)");
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    fs::remove(temporary, ignored);
-    throw NumericalError("cannot rename '" + temporary + "' to '" + path + "': " + error.message());
-  }
+  write_path_atomically(path, [&](const std::string& temporary) {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputData(grid);
+    writer->SetFileName(temporary.c_str());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();  // raw binary, not base64
+    if (compression == Compression::LZ4) {
+      writer->SetCompressorTypeToLZ4();
+    } else {
+      writer->SetCompressorTypeToZLib();
+      writer->SetCompressionLevel(1);
+    }
+    writer->SetHeaderTypeToUInt64();  // blocks of arrays larger than 4 GB stay addressable
+    writer->SetIdTypeToInt32();       // connectivity and offsets: half the size of vtkIdType
+    const int written = writer->Write();
+    CARBODY_REQUIRE(written == 1 && writer->GetErrorCode() == 0,
+                    "VTK could not write '" << temporary << "' (disk full or no permission?)");
+  });
 }
 
 /// Display scaling of one expanded mode (6 values per node): see vtk_writer.hpp.

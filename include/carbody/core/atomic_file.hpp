@@ -19,6 +19,14 @@ namespace carbody {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 
+/// The same for a library that writes by file name (VTK, Gmsh): `write(temporary)` must write
+/// the whole file at `temporary` (`path.tmp.<pid>` + `temporary_extension`, for libraries that
+/// pick the format from the extension) and throw when it cannot; the file is then renamed to
+/// `path`. The same guarantees; a failed rename is an InputError naming both paths.
+void write_path_atomically(const std::string& path,
+                           const std::function<void(const std::string& temporary)>& write,
+                           const std::string& temporary_extension = "");
+
 /// Checks an output directory without touching the file system, so that a run stops before any
 /// work when its output could not be written. Throws InputError naming `directory` when it is empty
 /// (`--out ""`), longer than the system allows, names an existing file, or is not writable (its
