@@ -50,19 +50,30 @@ TEST(ModalRequest, TheNLowestWithoutABandAreCertifiedByOneCountInTheGapAboveMode
   EXPECT_FALSE(result.capped);
 }
 
+/// The 8 lowest modes of a 1000-DOF fixed-free chain of springs k and unit masses, with its
+/// analytic eigenvalues.
+struct EightLowestOfAChain {
+  explicit EightLowestOfAChain(double k)
+      : analytic(test::fixed_free_chain_omega2(1000, k, 1.0)),
+        result(solve_modal(test::fixed_free_chain_stiffness(1000, k), test::lumped_mass(1000, 1.0),
+                           eight_lowest(), quiet())) {}
+  static ModalRequest eight_lowest() {
+    ModalRequest request;
+    request.n_modes = 8;
+    return request;
+  }
+  std::vector<double> analytic;
+  ModalResult result;
+};
+
 TEST(ModalRequest, TheNLowestOfAStiffModelAreFoundWhateverTheDefaultBand) {
   // Every mode far above the 25 Hz default band (the lowest at ~80 Hz): the N lowest are still
   // the N lowest, and the shift is placed from their band (σ = −0.01 ω²_9 from the first cycle's
   // Ritz values, an upper bound), not from 25 Hz: the trial near zero would leave θ_1/θ_9 large.
-  const int n = 1000;
-  const double k = 1e12;
-  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
-  const SparseMatrix M = test::lumped_mass(n, 1.0);
-  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, 1.0);
+  const EightLowestOfAChain chain(1e12);
+  const std::vector<double>& analytic = chain.analytic;
+  const ModalResult& result = chain.result;
   ASSERT_GT(analytic[0], omega2_of(50.0));
-  ModalRequest request;
-  request.n_modes = 8;
-  const ModalResult result = solve_modal(K, M, request, quiet());
   expect_modes(result, analytic, 0, 8);
   EXPECT_LE(result.shift_omega2, -0.01 * analytic[8] * (1.0 - 1e-12));
   EXPECT_GT(result.shift_omega2, -0.01 * analytic[8] * 1.1);
@@ -73,16 +84,10 @@ TEST(ModalRequest, TheNLowestNearTheTrialShiftKeepIt) {
   // The 8 lowest modes at 0.23-3.5 Hz (a 1000-DOF chain, k scaled), the trial shift −(2.5 Hz)²:
   // neither far below their band (|σ| < 3 ω²_9) nor near zero against it (0.01 ω²_9 < 16 |σ|):
   // one factorisation, the trial kept, the analytic modes.
-  const int n = 1000;
-  const std::vector<double> unit = test::fixed_free_chain_omega2(n, 1.0, 1.0);
-  const double k = omega2_of(3.5) / unit[7];  // mode 8 at 3.5 Hz
-  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
-  const SparseMatrix M = test::lumped_mass(n, 1.0);
-  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, 1.0);
-  ModalRequest request;
-  request.n_modes = 8;
-  const ModalResult result = solve_modal(K, M, request, quiet());
-  expect_modes(result, analytic, 0, 8);
+  const double k = omega2_of(3.5) / test::fixed_free_chain_omega2(1000, 1.0, 1.0)[7];  // mode 8
+  const EightLowestOfAChain chain(k);
+  const ModalResult& result = chain.result;
+  expect_modes(result, chain.analytic, 0, 8);
   EXPECT_DOUBLE_EQ(result.shift_omega2, -omega2_of(2.5));
   EXPECT_EQ(result.n_estimate_operator_applications, 0);
 }
@@ -92,15 +97,10 @@ TEST(ModalRequest, TheNLowestOfASoftModelRefineATrialShiftFarBelowThem) {
   // zero: shift-invert there barely separates them (θ ratios near 1). The first cycle's Ritz
   // values place σ = −0.01 ω²_9 (their ω²_9 is an upper bound, here ~6x the exact one: |σ| ≥ 0.01
   // ω²_9), the factor is recomputed there, and the modes are the analytic ones.
-  const int n = 1000;
-  const double k = 1e4;
-  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
-  const SparseMatrix M = test::lumped_mass(n, 1.0);
-  const std::vector<double> analytic = test::fixed_free_chain_omega2(n, k, 1.0);
+  const EightLowestOfAChain chain(1e4);
+  const std::vector<double>& analytic = chain.analytic;
+  const ModalResult& result = chain.result;
   ASSERT_LT(3.0 * analytic[8], omega2_of(2.5));
-  ModalRequest request;
-  request.n_modes = 8;
-  const ModalResult result = solve_modal(K, M, request, quiet());
   expect_modes(result, analytic, 0, 8);
   EXPECT_LE(result.shift_omega2, -0.01 * analytic[8] * (1.0 - 1e-12));
   EXPECT_GT(result.shift_omega2, -0.01 * omega2_of(2.5));  // moved 100x nearer zero at least
