@@ -8,6 +8,7 @@
 #include <carbody/io/gmsh_session.hpp>
 
 #include "../support/msh_writer.hpp"
+#include "../support/under_asan.hpp"
 
 using namespace carbody;
 using namespace carbody::testing;
@@ -49,6 +50,9 @@ TEST(GmshSession, ASessionLeavesNoModelForTheNext) {
 }
 
 TEST(GmshSession, ManyMeshReadsInOneProcessDoNotGrowIt) {
+#ifdef CARBODY_TEST_UNDER_ASAN
+  GTEST_SKIP() << "AddressSanitizer holds freed blocks in its quarantine (up to 256 MB of RSS)";
+#endif
   // libgmsh 4.8's finalize does not free what initialize allocated: with a finalize/initialize
   // pair per read these 1,400 reads grew the process by 76 MB (a fuzz campaign ran out of
   // memory). One initialisation per process: the reads after the first hundred keep nothing.

@@ -9,14 +9,7 @@
 #include <sstream>
 #include <string>
 
-// The sanitizer build (gcc: __SANITIZE_ADDRESS__, clang: __has_feature).
-#if defined(__SANITIZE_ADDRESS__)
-#define CARBODY_TEST_UNDER_ASAN
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CARBODY_TEST_UNDER_ASAN
-#endif
-#endif
+#include "../../support/under_asan.hpp"
 
 namespace carbody {
 namespace {
