@@ -43,6 +43,12 @@ void check_tree(const YAML::Node& root, const std::string& path) {
 
 }  // namespace
 
+void throw_yaml_input_error(const std::string& path, const YAML::Exception& error) {
+  std::ostringstream message;
+  message << path << ":" << error.mark.line + 1 << ": " << error.msg;
+  throw InputError(message.str());
+}
+
 YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
   std::error_code error;
   CARBODY_REQUIRE(std::filesystem::is_regular_file(path, error),

@@ -103,9 +103,8 @@ EquipmentInput read_item(const VehicleReader& reader, const YAML::Node& node, st
   return item;
 }
 
-}  // namespace
-
-VehicleFile read_vehicle_file(const std::string& path) {
+/// read_vehicle_file without the net for yaml-cpp exceptions.
+VehicleFile read_vehicle(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "vehicle file");
   const VehicleReader reader(path);
   CARBODY_REQUIRE(root.IsMap(),
@@ -117,7 +116,7 @@ VehicleFile read_vehicle_file(const std::string& path) {
   vehicle.path = path;
   vehicle.carbody = read_carbody(reader, root["carbody"]);
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = reader.text(entry.first, "vehicle file key");
     if (key != "carbody" && key != "equipment") vehicle.other_sections.push_back(key);
   }
   if (VehicleReader::has(root, "equipment")) {
@@ -134,6 +133,16 @@ VehicleFile read_vehicle_file(const std::string& path) {
     }
   }
   return vehicle;
+}
+
+}  // namespace
+
+VehicleFile read_vehicle_file(const std::string& path) {
+  try {
+    return read_vehicle(path);
+  } catch (const YAML::Exception& error) {
+    throw_yaml_input_error(path, error);
+  }
 }
 
 DvaInputKind classify_dva_input(const std::string& path) {

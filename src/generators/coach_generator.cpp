@@ -874,7 +874,7 @@ CoachParameters read_coach_parameters(const std::string& path) {
           reader.integer(a, "max_modes", "analysis", params.max_modes, 1, 100'000));
     }
   } catch (const YAML::Exception& error) {
-    CARBODY_REQUIRE(false, path << ":" << error.mark.line + 1 << ": " << error.msg);
+    throw_yaml_input_error(path, error);
   }
   validate_coach_parameters(params);
   return params;

@@ -422,7 +422,7 @@ Model read_model_file(const std::string& path) {
       }
     }
   } catch (const YAML::Exception& error) {
-    CARBODY_REQUIRE(false, path << ":" << error.mark.line + 1 << ": " << error.msg);
+    throw_yaml_input_error(path, error);
   }
 
   validate(model);

@@ -29,9 +29,8 @@ void add_link(LinearSystem& system, const Eigen::VectorXd& difference, double st
   system.C += damping * difference * difference.transpose();
 }
 
-}  // namespace
-
-RideVehicle read_ride_vehicle(const std::string& path) {
+/// read_ride_vehicle without the net for yaml-cpp exceptions.
+RideVehicle read_vehicle(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "ride vehicle file");
   const Reader reader(path);
   RideVehicle vehicle;
@@ -164,6 +163,16 @@ RideVehicle read_ride_vehicle(const std::string& path) {
     }
   }
   return vehicle;
+}
+
+}  // namespace
+
+RideVehicle read_ride_vehicle(const std::string& path) {
+  try {
+    return read_vehicle(path);
+  } catch (const YAML::Exception& error) {
+    throw_yaml_input_error(path, error);
+  }
 }
 
 Eigen::RowVectorXd RideModel::floor_row(double x) const {

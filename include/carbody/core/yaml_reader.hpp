@@ -23,6 +23,12 @@ namespace carbody {
 /// the second occurrence).
 YAML::Node load_yaml_file(const std::string& path, const std::string& what);
 
+/// A yaml-cpp exception that escaped a reader (a conversion its checked accessors did not guard,
+/// such as a non-scalar key) as the InputError "path:line: message": whatever a YAML input file
+/// holds is bad input (exit 2), never a failure. Each reader of a YAML file catches
+/// YAML::Exception around its body and calls this.
+[[noreturn]] void throw_yaml_input_error(const std::string& path, const YAML::Exception& error);
+
 /// Typed access to the nodes of one YAML file; every message names file:line.
 class YamlReader {
  public:
