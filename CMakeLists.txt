@@ -169,6 +169,7 @@ add_library(carbody_io
   src/io/paraview_script.cpp
   src/io/deck_common.cpp
   src/io/bdf_reader.cpp
+  src/io/bdf_cards.cpp
   src/io/inp_reader.cpp
   src/io/inp_writer.cpp
   src/io/uff.cpp
