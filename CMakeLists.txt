@@ -65,6 +65,7 @@ add_library(carbody_core
   src/core/atomic_file.cpp
   src/core/dense_blas.cpp
   src/core/file_system.cpp
+  src/core/json_file.cpp
   src/core/huge_pages.cpp
   src/core/modal_request.cpp
   src/core/modal_result.cpp
@@ -75,7 +76,7 @@ add_library(carbody_core
 )
 add_library(carbody::core ALIAS carbody_core)
 target_include_directories(carbody_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(carbody_core PUBLIC Eigen3::Eigen BLAS::BLAS PRIVATE Threads::Threads carbody_warnings)
+target_link_libraries(carbody_core PUBLIC Eigen3::Eigen BLAS::BLAS nlohmann_json::nlohmann_json PRIVATE Threads::Threads carbody_warnings)
 
 # core's checked YAML reader (yaml-cpp) for every module that reads a YAML input file
 add_library(carbody_yaml src/core/yaml_reader.cpp)

@@ -4,6 +4,7 @@
 #include <carbody/core/atomic_file.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/file_system.hpp>
+#include <carbody/core/json_file.hpp>
 #include <carbody/io/test_modes_csv.hpp>
 #include <carbody/io/uff.hpp>
 #include <carbody/pipeline/compare_pipeline.hpp>
@@ -135,13 +136,7 @@ CompareInput read_compare_input(const std::string& path, bool keep_rigid) {
                     path << ": no modes.unv in the result folder (written by `carbody solve`)");
     const fs::path summary = fs::path(path) / "summary.json";
     if (path_exists(summary.string())) {
-      std::ifstream in(summary);
-      nlohmann::json j;
-      try {
-        in >> j;
-      } catch (const nlohmann::json::exception& error) {
-        CARBODY_REQUIRE(false, summary.string() << ": not valid JSON (" << error.what() << ")");
-      }
+      const nlohmann::json j = read_json_file(summary.string(), "result summary");
       input.model_file = j.value("model_file", "");
       input.total_mass = j.value("total_mass", 0.0);
       if (j.contains("units")) input.units = j["units"].value("input", "SI");

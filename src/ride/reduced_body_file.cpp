@@ -1,4 +1,5 @@
 #include <carbody/core/error.hpp>
+#include <carbody/core/json_file.hpp>
 #include <carbody/ride/reduced_body_file.hpp>
 #include <cmath>
 #include <fstream>
@@ -24,16 +25,8 @@ Eigen::MatrixXd square_matrix(const nlohmann::json& rows, int n, const std::stri
 }  // namespace
 
 ReducedBodyFile read_reduced_body_json(const std::string& path) {
-  std::ifstream in(path);
-  CARBODY_REQUIRE(
-      in.good(),
-      path << ": cannot open the reduced body (write it with `carbody reduce MODEL --out DIR`)");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& error) {
-    CARBODY_REQUIRE(false, path << ": not valid JSON: " << error.what());
-  }
+  const nlohmann::json j =
+      read_json_file(path, "reduced body (written by `carbody reduce MODEL --out DIR`)");
   ReducedBodyFile body;
   body.path = path;
   try {

@@ -1,5 +1,6 @@
 // Vertical ride model (seed Eqs. 1–15): reader, assembly, frequency response.
 #include <carbody/core/error.hpp>
+#include <carbody/core/file_system.hpp>
 #include <carbody/core/types.hpp>
 #include <carbody/core/yaml_reader.hpp>
 #include <carbody/ride/ride_model.hpp>
@@ -45,6 +46,10 @@ RideVehicle read_vehicle(const std::string& path) {
     vehicle.length = reader.positive(body, "length", "carbody", Quantity::Length);
     const std::filesystem::path basis = std::filesystem::path(path).parent_path() /
                                         reader.text(body["reduced_basis"], "carbody.reduced_basis");
+    CARBODY_REQUIRE(regular_file_exists(basis.string()),
+                    reader.where(body["reduced_basis"])
+                        << ": carbody.reduced_basis " << basis.string()
+                        << " is not a file (write it with `carbody reduce MODEL --out DIR`)");
     vehicle.reduced_basis = read_reduced_body_json(basis.string());
     CARBODY_REQUIRE(vehicle.reduced_basis->floating_frame,
                     reader.where(body["reduced_basis"])

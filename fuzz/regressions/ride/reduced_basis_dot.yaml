@@ -1,0 +1,1 @@
+carbody: {length: 21.337, reduced_basis: .}
