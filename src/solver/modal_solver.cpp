@@ -399,14 +399,6 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   Certifier certifier(plan, request.f_high_hz.has_value(), n, counted_sturm, null_pivot_note, log,
                       notes);
   auto certify = [&](const EigenPairs& pairs) { return certifier.apply(pairs, sigma); };
-  // The certificate's outcome, by the names of the steps below.
-  const Index& accepted_count = certifier.accepted_count;
-  const double& certified_shift = certifier.certified_shift;
-  const int& certified_count = certifier.certified_count;
-  const bool& band_bound = certifier.band_bound;
-  const Index& certified_gap_below = certifier.certified_gap_below;
-  std::string& failure = certifier.failure;
-  const Index& missing = certifier.missing;
 
   bool used_dense = false;
   bool block_failed = false;      // a block Krylov–Schur run failed: retries use Spectra
@@ -414,7 +406,7 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     result.n_attempts = attempt;
     const Index n_locked = locked.size();
-    const Index need = std::max({plan.wanted - n_locked, missing, Index{1}});
+    const Index need = std::max({plan.wanted - n_locked, certifier.missing, Index{1}});
     // Growth per retry: margin ×2, subspace ×1.5 on top of the ncv ≥ 2·nev rule.
     const Index margin = std::max(need / 10, Index{4}) << (attempt - 1);
     Index nev = need + margin;
@@ -457,12 +449,12 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     }
     if (whole_space) {
       // Too large for the dense fallback: ask Spectra for what its nev < ncv <= n rules allow;
-      // the certificate reports what is still missing.
+      // the certificate reports what is still certifier.missing.
       nev = std::min(nev, available - 2);
       ncv = std::min(n, std::max(ncv, nev + 1));
       if (nev < 1) {
-        failure = "no room left for a Lanczos subspace (n = " + std::to_string(n) + ", " +
-                  std::to_string(n_locked) + " modes locked).";
+        certifier.failure = "no room left for a Lanczos subspace (n = " + std::to_string(n) + ", " +
+                            std::to_string(n_locked) + " modes locked).";
         break;
       }
     }
@@ -583,21 +575,22 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   result.n_operator_applications = static_cast<int>(inverse.n_solves());
   result.eigensolver = used_dense ? "dense" : eigensolver_name(options);
   if (!used_dense && spectra_fallback) result.eigensolver += " (Spectra Lanczos fallback)";
-  result.capped = plan.gap && !band_bound && plan.cap_is_max_modes;
-  result.sturm_count = certified_count;
-  result.sturm_shift_omega2 = certified_shift;
-  if (verdict == Verdict::Certified && std::isfinite(certified_shift)) {
+  result.capped = plan.gap && !certifier.band_bound && plan.cap_is_max_modes;
+  result.sturm_count = certifier.certified_count;
+  result.sturm_shift_omega2 = certifier.certified_shift;
+  if (verdict == Verdict::Certified && std::isfinite(certifier.certified_shift)) {
     add_certificate_point(result,
-                          band_bound ? std::string("band top")
-                                     : "between modes " + std::to_string(certified_gap_below) +
-                                           " and " + std::to_string(certified_gap_below + 1),
-                          certified_shift, certified_count);
+                          certifier.band_bound
+                              ? std::string("band top")
+                              : "between modes " + std::to_string(certifier.certified_gap_below) +
+                                    " and " + std::to_string(certifier.certified_gap_below + 1),
+                          certifier.certified_shift, certifier.certified_count);
   }
   inverse.release();  // the factor is the largest object: freed before the checks below
   locked = EigenPairs{};
 
   // --- 5. Normalise, residuals, status ----------------------------------------------------------
-  const Index kept = std::min(accepted_count, accepted.size());
+  const Index kept = std::min(certifier.accepted_count, accepted.size());
   result.omega2 = accepted.omega2.head(kept);
   set_shift_invert_residuals(result, accepted, kept);
   accepted.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
@@ -608,8 +601,8 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     ModalSlice slice;  // the whole band as one slice of the CHOLMOD factor at σ
     slice.shift_omega2 = sigma;
     slice.lower_omega2 = sigma;
-    slice.upper_omega2 = certified_shift;
-    slice.sturm_upper = certified_count;
+    slice.upper_omega2 = certifier.certified_shift;
+    slice.sturm_upper = certifier.certified_count;
     slice.n_modes = static_cast<int>(kept);
     slice.factorization = "cholmod_llt";
     slice.n_runs = result.n_attempts;
@@ -624,23 +617,23 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   if (verdict == Verdict::Certified) {
     result.status = ModalStatus::Converged;
     const Index reported = kept - plan.count_low;
-    if (!std::isfinite(certified_shift) && !band_bound) {
+    if (!std::isfinite(certifier.certified_shift) && !certifier.band_bound) {
       message << "all " << reported << " modes of the model (" << n << " equations).";
-    } else if (!band_bound) {
+    } else if (!certifier.band_bound) {
       message << reported << " lowest modes";
       if (plan.band_counted) message << " (of " << plan.n_band - plan.count_low << " in the band)";
-      message << ", certified by the Sturm count " << certified_count << " at "
-              << frequency_hz(certified_shift) << " Hz.";
+      message << ", certified by the Sturm count " << certifier.certified_count << " at "
+              << frequency_hz(certifier.certified_shift) << " Hz.";
     } else {
       message << reported << " modes below " << plan.f_high_hz()
-              << " Hz, certified by the Sturm count " << certified_count << ".";
+              << " Hz, certified by the Sturm count " << certifier.certified_count << ".";
     }
     if (plan.count_low > 0)
       message << " " << plan.count_low << " modes below " << plan.f_low_hz()
               << " Hz (Sturm count) are not reported.";
   } else {
     result.status = last_run_converged ? ModalStatus::SturmMismatch : ModalStatus::NotConverged;
-    message << failure;
+    message << certifier.failure;
     if (!last_run_converged)
       message << " The Lanczos iteration did not converge all requested modes.";
     message << " After " << result.n_attempts << " attempt(s).";
