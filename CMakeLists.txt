@@ -93,6 +93,7 @@ add_library(carbody_core
   src/core/huge_pages.cpp
   src/core/modal_request.cpp
   src/core/modal_result.cpp
+  src/core/output_registry.cpp
   src/core/limits.cpp
   src/core/process_memory.cpp
   src/core/rigid_offset.cpp
@@ -204,6 +205,7 @@ add_library(carbody_io
   src/io/msh_check.cpp
   src/io/model_file.cpp
   src/io/modal_output.cpp
+  src/io/modal_writers.cpp
   src/io/vtk_writer.cpp
   src/io/paraview_script.cpp
   src/io/deck_common.cpp

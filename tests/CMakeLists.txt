@@ -49,6 +49,11 @@ carbody_add_gtest(test_solver LABEL unit
     unit/solver/test_modal_request.cpp
   LIBS carbody::solver)
 
+# The output-format registries (core/output_registry.hpp) with the writers of solve.
+carbody_add_gtest(test_io LABEL unit
+  SOURCES unit/io/test_writer_registry.cpp
+  LIBS carbody::pipeline)
+
 carbody_add_gtest(test_gmsh_session LABEL regression
   SOURCES regression/test_gmsh_session.cpp
   LIBS carbody::io carbody::core Gmsh::Gmsh)

@@ -47,7 +47,8 @@ Command add_solve(CLI::App& app) {
     carbody::SolveOptions options;
     double fmax = 0.0, fmin = 0.0;
     int max_modes = 0, modes = 0;
-    CLI::Option *modes_option, *fmin_option, *fmax_option, *max_modes_option;
+    std::string formats;
+    CLI::Option *modes_option, *fmin_option, *fmax_option, *max_modes_option, *format_option;
   };
   auto s = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -56,6 +57,14 @@ Command add_solve(CLI::App& app) {
       ->required();
   add_units_option(command, s->options.units, kDeckUnits);
   command->add_option("--out", s->options.out_dir, "output directory (modes.csv, summary.json)");
+  std::string format_help = "comma list of the formats written into --out (summary.json always)";
+  std::string all_formats;
+  for (const auto& writer : carbody::solve_writers()) {
+    format_help += (all_formats.empty() ? ": " : "; ") + writer.name + " = " + writer.description;
+    all_formats += (all_formats.empty() ? "" : ",") + writer.name;
+  }
+  s->format_option =
+      command->add_option("--format", s->formats, format_help)->default_str(all_formats);
   s->modes_option = command->add_option(
       "--modes", s->modes,
       "the N lowest modes (in the band, with --fmin/--fmax; overrides the model)");
@@ -80,6 +89,8 @@ Command add_solve(CLI::App& app) {
             if (*s->fmin_option) s->options.fmin_hz = s->fmin;
             if (*s->fmax_option) s->options.fmax_hz = s->fmax;
             if (*s->max_modes_option) s->options.max_modes = s->max_modes;
+            if (*s->format_option)
+              s->options.formats = carbody::select_formats(carbody::solve_writers(), s->formats);
             if (s->options.backend != carbody::Backend::Slepc)
               return carbody::run_solve(s->options);
 #ifdef CARBODY_HAVE_PETSC

@@ -13,40 +13,42 @@ namespace {
 const char* kDirections[6] = {"x", "y", "z", "rx", "ry", "rz"};
 }
 
-void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out << "mode,frequency_hz,omega2,generalized_mass";
-    for (const char* prefix : {"participation_", "effective_mass_", "cumulative_fraction_"}) {
-      for (const char* d : kDirections) out << "," << prefix << d;
+void write_modes_csv(std::ostream& out, const SolveOutcome& outcome) {
+  out << "mode,frequency_hz,omega2,generalized_mass";
+  for (const char* prefix : {"participation_", "effective_mass_", "cumulative_fraction_"}) {
+    for (const char* d : kDirections) out << "," << prefix << d;
+  }
+  out << ",relative_residual,label,label_fraction,rigid_fraction,beam_fraction,equipment_"
+         "fraction,secondary_label,"
+         "secondary_fraction";
+  for (const char* name : shape_component_names()) out << ",fraction_" << name;
+  out << "\n";
+  out << std::setprecision(10);
+  const ModalResult& r = outcome.modal;
+  const ParticipationTable& p = outcome.participation;
+  for (int i = 0; i < r.n_modes(); ++i) {
+    out << i + 1 << "," << frequency_hz(r.omega2(i)) << "," << r.omega2(i) << ","
+        << p.generalized_mass(i);
+    for (const Eigen::MatrixXd* table : {&p.factors, &p.effective_mass, &p.cumulative_fraction}) {
+      for (int j = 0; j < 6; ++j) out << "," << (*table)(i, j);
     }
-    out << ",relative_residual,label,label_fraction,rigid_fraction,beam_fraction,equipment_"
-           "fraction,secondary_label,"
-           "secondary_fraction";
-    for (const char* name : shape_component_names()) out << ",fraction_" << name;
+    out << "," << (i < r.relative_residual.size() ? r.relative_residual(i) : NAN);
+    if (i < static_cast<int>(outcome.labels.size())) {
+      const ModeLabel& l = outcome.labels[i];
+      out << ",\"" << l.label << "\"," << l.fraction << "," << l.rigid_fraction << ","
+          << l.beam_fraction << "," << l.equipment_fraction << ",\"" << l.secondary_label << "\","
+          << l.secondary_fraction;
+      for (double c : l.components) out << "," << c;
+    } else {
+      out << ",,,,,,,";
+      for (int j = 0; j < kNumShapeComponents; ++j) out << ",";
+    }
     out << "\n";
-    out << std::setprecision(10);
-    const ModalResult& r = outcome.modal;
-    const ParticipationTable& p = outcome.participation;
-    for (int i = 0; i < r.n_modes(); ++i) {
-      out << i + 1 << "," << frequency_hz(r.omega2(i)) << "," << r.omega2(i) << ","
-          << p.generalized_mass(i);
-      for (const Eigen::MatrixXd* table : {&p.factors, &p.effective_mass, &p.cumulative_fraction}) {
-        for (int j = 0; j < 6; ++j) out << "," << (*table)(i, j);
-      }
-      out << "," << (i < r.relative_residual.size() ? r.relative_residual(i) : NAN);
-      if (i < static_cast<int>(outcome.labels.size())) {
-        const ModeLabel& l = outcome.labels[i];
-        out << ",\"" << l.label << "\"," << l.fraction << "," << l.rigid_fraction << ","
-            << l.beam_fraction << "," << l.equipment_fraction << ",\"" << l.secondary_label << "\","
-            << l.secondary_fraction;
-        for (double c : l.components) out << "," << c;
-      } else {
-        out << ",,,,,,,";
-        for (int j = 0; j < kNumShapeComponents; ++j) out << ",";
-      }
-      out << "\n";
-    }
-  });
+  }
+}
+
+void write_modes_csv(const std::string& path, const SolveOutcome& outcome) {
+  write_file_atomically(path, [&](std::ostream& out) { write_modes_csv(out, outcome); });
 }
 
 namespace {

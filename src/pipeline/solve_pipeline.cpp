@@ -7,8 +7,6 @@
 #include <carbody/io/gmsh_reader.hpp>
 #include <carbody/io/inp_reader.hpp>
 #include <carbody/io/model_file.hpp>
-#include <carbody/io/uff.hpp>
-#include <carbody/io/vtk_writer.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/post/rigid_basis.hpp>
@@ -285,17 +283,18 @@ int run_quality(const QualityOptions& options) {
   return 0;
 }
 
-void write_solve_outputs(const std::string& out_dir, const Model& model,
-                         const quality::QualityReport& quality_report, SolveOutcome& outcome) {
+std::vector<std::string> write_solve_outputs(const std::string& out_dir, const Model& model,
+                                             const quality::QualityReport& quality_report,
+                                             SolveOutcome& outcome,
+                                             const std::vector<std::string>& formats) {
   Stopwatch clock;
   prepare_output_directory(out_dir);
-  const std::filesystem::path dir(out_dir);
-  write_modes_csv((dir / "modes.csv").string(), outcome);
-  quality::write_quality_json(quality_report, (dir / "quality.json").string());
-  write_mode_files(out_dir, model, outcome, &quality_report);
-  write_uff_modes((dir / "modes.unv").string(), model, outcome);
+  OutputDirectory directory(out_dir);
+  write_formats(solve_writers(), formats, SolveResults{model, outcome, quality_report}, directory);
   outcome.timings.emplace_back("output", clock.lap());
-  write_summary_json((dir / "summary.json").string(), outcome);
+  const std::string summary = summary_json_text(outcome);
+  directory.write("summary.json", [&](std::ostream& out) { out << summary << "\n"; });
+  return directory.written();
 }
 
 namespace {
@@ -353,7 +352,7 @@ int run_solve(const SolveOptions& options) {
   outcome.timings.insert(outcome.timings.begin(), {"read", read_seconds});
   clock.lap();
   if (!options.out_dir.empty() && output_process)
-    write_solve_outputs(options.out_dir, model, quality_report, outcome);
+    write_solve_outputs(options.out_dir, model, quality_report, outcome, options.formats);
   if (verbose) print_mode_table(std::cout, outcome);
   if (!outcome.ok()) std::cerr << "carbody: " << outcome.status << ": " << outcome.message << "\n";
   return outcome.ok() ? 0 : 3;

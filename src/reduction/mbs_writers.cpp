@@ -530,67 +530,79 @@ void write_sid_fem(std::ostream& out, const ReducedBody& body) {
   out << "      end modal\n end part\n";
 }
 
+namespace {
+
+/// `<name>.fem`, `<name>.mbd` and, with an interface node, `<name>_clamped.mbd`.
+void write_mbdyn_files(const ReducedBody& body, OutputDirectory& directory) {
+  const std::string fem_file = body.name + ".fem";
+  directory.write(fem_file, [&](std::ostream& out) { write_mbdyn_fem(out, body); });
+  directory.write(body.name + ".mbd", [&](std::ostream& out) {
+    write_mbdyn_input(out, body, fem_file, MbdynSupport::FreeFloating);
+  });
+  const bool has_interface =
+      std::any_of(body.nodes.begin(), body.nodes.end(),
+                  [](const ExportedNode& node) { return node.role == NodeRole::Interface; });
+  if (has_interface) {
+    directory.write(body.name + "_clamped.mbd", [&](std::ostream& out) {
+      write_mbdyn_input(out, body, fem_file, MbdynSupport::InterfaceClamped);
+    });
+  }
+}
+
+/// The Matrix Market files, then `<name>.json`, which names them.
+void write_json_files(const ReducedBody& body, OutputDirectory& directory) {
+  const int nm = body.n_modes();
+  Eigen::MatrixXd I5(3 * nm, nm), I9(9 * nm, nm);
+  for (int j = 0; j < nm; ++j) {
+    for (int a = 0; a < 3; ++a) {
+      I5.row(3 * j + a) = body.invariants.I5[a].row(j);
+      for (int b = 0; b < 3; ++b) I9.row(9 * j + 3 * a + b) = body.invariants.I9[a][b].row(j);
+    }
+  }
+  const std::string prefix = body.name;
+  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
+      {"_mass", &body.mass},
+      {"_stiffness", &body.stiffness},
+      {"_damping", &body.damping},
+      {"_shapes", &body.shapes},
+      {"_I5", &I5},
+      {"_I9", &I9}};
+  for (const auto& [suffix, matrix] : matrices) {
+    directory.write(
+        prefix + suffix + ".mtx", [&, suffix = suffix, matrix = matrix](std::ostream& out) {
+          write_matrix_market(
+              out, *matrix,
+              "carbody reduce " + body.name + suffix + " (layout: " + body.name + ".json)");
+        });
+  }
+  directory.write(prefix + ".json",
+                  [&](std::ostream& out) { out << json_text(body_json(body, prefix), 1) << "\n"; });
+}
+
+}  // namespace
+
+const OutputRegistry<ReducedBody>& reduced_body_writers() {
+  static const OutputRegistry<ReducedBody> registry = {
+      {"mbdyn", ".fem", "<name>.fem, <name>.mbd and <name>_clamped.mbd (MBDyn)", write_mbdyn_files},
+      {"sid", ".SID_FEM", "<name>.SID_FEM (SIMPACK)",
+       [](const ReducedBody& body, OutputDirectory& directory) {
+         directory.write(body.name + ".SID_FEM",
+                         [&](std::ostream& out) { write_sid_fem(out, body); });
+       }},
+      {"json", ".json", "<name>.json and its Matrix Market files", write_json_files},
+  };
+  return registry;
+}
+
 std::vector<std::string> write_reduced_body(const std::string& directory, const ReducedBody& body,
                                             const std::vector<std::string>& formats) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   CARBODY_REQUIRE(!error,
                   directory << ": cannot create the output directory (" << error.message() << ")");
-  std::vector<std::string> written;
-  const std::filesystem::path base = std::filesystem::path(directory) / body.name;
-  auto emit = [&](const std::string& path, const std::function<void(std::ostream&)>& write) {
-    write_file_atomically(path, write);
-    written.push_back(path);
-  };
-  for (const std::string& format : formats) {
-    if (format == "mbdyn") {
-      emit(base.string() + ".fem", [&](std::ostream& out) { write_mbdyn_fem(out, body); });
-      const std::string fem_file = body.name + ".fem";
-      emit(base.string() + ".mbd", [&](std::ostream& out) {
-        write_mbdyn_input(out, body, fem_file, MbdynSupport::FreeFloating);
-      });
-      const bool has_interface =
-          std::any_of(body.nodes.begin(), body.nodes.end(),
-                      [](const ExportedNode& node) { return node.role == NodeRole::Interface; });
-      if (has_interface) {
-        emit(base.string() + "_clamped.mbd", [&](std::ostream& out) {
-          write_mbdyn_input(out, body, fem_file, MbdynSupport::InterfaceClamped);
-        });
-      }
-    } else if (format == "sid") {
-      emit(base.string() + ".SID_FEM", [&](std::ostream& out) { write_sid_fem(out, body); });
-    } else if (format == "json") {
-      const int nm = body.n_modes();
-      Eigen::MatrixXd I5(3 * nm, nm), I9(9 * nm, nm);
-      for (int j = 0; j < nm; ++j) {
-        for (int a = 0; a < 3; ++a) {
-          I5.row(3 * j + a) = body.invariants.I5[a].row(j);
-          for (int b = 0; b < 3; ++b) I9.row(9 * j + 3 * a + b) = body.invariants.I9[a][b].row(j);
-        }
-      }
-      const std::string prefix = body.name;
-      const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
-          {"_mass", &body.mass},
-          {"_stiffness", &body.stiffness},
-          {"_damping", &body.damping},
-          {"_shapes", &body.shapes},
-          {"_I5", &I5},
-          {"_I9", &I9}};
-      for (const auto& [suffix, matrix] : matrices) {
-        emit(base.string() + suffix + ".mtx",
-             [&, suffix = suffix, matrix = matrix](std::ostream& out) {
-               write_matrix_market(
-                   out, *matrix,
-                   "carbody reduce " + body.name + suffix + " (layout: " + body.name + ".json)");
-             });
-      }
-      emit(base.string() + ".json",
-           [&](std::ostream& out) { out << json_text(body_json(body, prefix), 1) << "\n"; });
-    } else {
-      CARBODY_REQUIRE(false, "--format: unknown format '" << format << "' (use mbdyn, sid, json)");
-    }
-  }
-  return written;
+  OutputDirectory output(directory);
+  write_formats(reduced_body_writers(), formats, body, output);
+  return output.written();
 }
 
 }  // namespace carbody

@@ -82,17 +82,7 @@ double max_abs(const Eigen::MatrixXd& A) { return A.size() ? A.cwiseAbs().maxCoe
 }  // namespace
 
 std::vector<std::string> parse_formats(const std::string& list) {
-  std::vector<std::string> formats;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    CARBODY_REQUIRE(item == "mbdyn" || item == "sid" || item == "json",
-                    "--format: unknown format '" << item << "' in '" << list
-                                                 << "' (use a comma list of mbdyn, sid, json)");
-    if (std::find(formats.begin(), formats.end(), item) == formats.end()) formats.push_back(item);
-  }
-  CARBODY_REQUIRE(!formats.empty(), "--format: empty list (use a comma list of mbdyn, sid, json)");
-  return formats;
+  return select_formats(reduced_body_writers(), list);
 }
 
 ReductionOutcome reduce_model(const Model& input, const ReduceOptions& options, bool verbose) {

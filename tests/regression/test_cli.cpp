@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "../support/cli_run.hpp"
@@ -91,6 +92,24 @@ TEST(Cli, BadInputGivesExitCodeTwoAndWritesNothing) {
   EXPECT_NE(missing.output.find("nothere.yaml"), std::string::npos) << missing.output;
   const CliRun usage = run_carbody("solve");
   EXPECT_EQ(usage.exit_code, 2);
+}
+
+TEST(Cli, FormatChoosesTheFilesAndAnUnknownOneIsBadInput) {
+  const std::string dir = make_case("cli_format", kModel);
+  const CliRun some =
+      run_carbody("solve " + dir + "/model.yaml -q --format unv,csv --out " + dir + "/some");
+  ASSERT_EQ(some.exit_code, 0) << some.output;
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir + "/some"))
+    files.insert(entry.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"modes.csv", "modes.unv", "summary.json"}));
+
+  const CliRun unknown =
+      run_carbody("solve " + dir + "/model.yaml --format csv,pdf --out " + dir + "/none");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("unknown format 'pdf'"), std::string::npos) << unknown.output;
+  EXPECT_NE(unknown.output.find("csv, quality, vtk, unv"), std::string::npos) << unknown.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/none"));
 }
 
 TEST(Cli, QualityWritesTheReportAndSolveWritesItToo) {

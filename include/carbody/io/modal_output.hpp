@@ -49,6 +49,11 @@ struct SolveOutcome {
   bool ok() const { return status == "ok"; }
 };
 
+/// modes.csv: per mode its frequency, ω², generalised mass, participation factors, effective masses
+/// and their cumulative fractions (x y z rx ry rz), the relative residual and the shape label with
+/// its energy fractions (post/mode_labels.hpp); 10 significant digits.
+void write_modes_csv(std::ostream& out, const SolveOutcome& outcome);
+/// The same into `path`, atomically.
 void write_modes_csv(const std::string& path, const SolveOutcome& outcome);
 /// DIR/summary.json: status, the request as read and as solved, the certificate (Sturm counts at
 /// each certificate point), residuals, rigid-mode check, mass properties, labels, timings.

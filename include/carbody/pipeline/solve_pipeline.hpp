@@ -5,10 +5,12 @@
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/io/modal_output.hpp>
+#include <carbody/io/modal_writers.hpp>
 #include <carbody/model/model.hpp>
 #include <carbody/quality/quality_report.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace carbody {
 
@@ -23,6 +25,9 @@ bool have_distributed_backend();
 struct SolveOptions {
   std::string model_path;
   std::string out_dir;  ///< empty: no files written
+  /// Names of the formats written into out_dir (io/modal_writers.hpp, `--format`); summary.json is
+  /// always written. Default: every format of solve_writers().
+  std::vector<std::string> formats = format_names(solve_writers());
   /// The request's fields on the command line (`--modes`, `--fmin`, `--fmax`, `--max-modes`):
   /// each replaces the same field of the model's request (apply_request_options).
   std::optional<int> modes;
@@ -65,11 +70,13 @@ struct QualityOptions {
 /// `carbody quality`: prints the report, writes DIR/quality.json. Returns 0; throws InputError.
 int run_quality(const QualityOptions& options);
 
-/// The files of `carbody solve --out DIR`: modes.csv, quality.json, the VTK mode files and
-/// open_in_paraview.py (io/vtk_writer.hpp), modes.unv (io/uff.hpp) and summary.json (with the
-/// output time in its timings). Creates DIR when needed (core/atomic_file.hpp).
-void write_solve_outputs(const std::string& out_dir, const Model& model,
-                         const quality::QualityReport& quality_report, SolveOutcome& outcome);
+/// The files of `carbody solve --out DIR`: the `formats` of solve_writers() (io/modal_writers.hpp:
+/// modes.csv, quality.json, the VTK mode files and open_in_paraview.py, modes.unv), in the order
+/// given, then summary.json (with the output time in its timings). Creates DIR when
+/// needed (core/atomic_file.hpp). Returns the paths written.
+std::vector<std::string> write_solve_outputs(
+    const std::string& out_dir, const Model& model, const quality::QualityReport& quality_report,
+    SolveOutcome& outcome, const std::vector<std::string>& formats = format_names(solve_writers()));
 
 /// The full job. Returns the process exit code: 0 ok, 3 numerical failure; throws InputError.
 int run_solve(const SolveOptions& options);

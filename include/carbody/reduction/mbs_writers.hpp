@@ -19,6 +19,7 @@
 ///    invariants I1–I4 and I6–I8 inline, checks) and names the binary-free matrix files
 ///    `<stem>_mass.mtx`, `_stiffness.mtx`, `_damping.mtx`, `_shapes.mtx`, `_I5.mtx`, `_I9.mtx`
 ///    (MatrixMarket "array real general", column-major).
+#include <carbody/core/output_registry.hpp>
 #include <carbody/reduction/reduced_body.hpp>
 #include <ostream>
 #include <string>
@@ -42,9 +43,13 @@ void write_mbdyn_input(std::ostream& out, const ReducedBody& body, const std::st
                        MbdynSupport support);
 void write_sid_fem(std::ostream& out, const ReducedBody& body);
 
-/// Writes DIR/<name>.fem + <name>.mbd + <name>_clamped.mbd (the latter when the body has an
-/// interface node), .SID_FEM and/or .json (+ .mtx files) for the formats given ("mbdyn", "sid",
-/// "json"); returns the paths written.
+/// The formats of `carbody reduce --format` (core/output_registry.hpp), in this order: "mbdyn"
+/// (DIR/<name>.fem + <name>.mbd + <name>_clamped.mbd, the latter when the body has an interface
+/// node), "sid" (.SID_FEM), "json" (the .mtx files, then .json).
+const OutputRegistry<ReducedBody>& reduced_body_writers();
+
+/// Creates DIR and writes the `formats` (names of reduced_body_writers()) in the order given;
+/// returns the paths written. InputError for a name that is not a format.
 std::vector<std::string> write_reduced_body(const std::string& directory, const ReducedBody& body,
                                             const std::vector<std::string>& formats);
 

@@ -61,7 +61,7 @@ void print_reduction_report(std::ostream& out, const ReductionOutcome& outcome);
 /// The full job for the CLI: reduce, print, write. Returns 0 ok, 3 numerical failure.
 int run_reduce(const Model& model, const ReduceOptions& options);
 
-/// Splits "mbdyn,sid,json" and checks the names.
+/// The names of a comma list ("mbdyn,sid,json") of reduced_body_writers() (select_formats).
 std::vector<std::string> parse_formats(const std::string& list);
 
 }  // namespace carbody
