@@ -56,6 +56,14 @@
 /// shell_tube_ring, shell_cylinder). The unit test
 /// PlaneWaveEnergiesMatchTheThinLimitDispersionSymbol checks the energies of the MITC4 zero-shear
 /// nodal wave, for which all Δβ_k vanish.
+/// Measured limits (validation/README.md, "Coarse-mesh shells, round 3"):
+///  - One element across a sector with symmetry conditions on both radial edges (the nodal
+///    rotations along two directions θ apart) is soft by O(θ²): −6.5 % / −1.6 % / −0.4 % on the
+///    fundamental of a clamped 12-gon meshed with 30° / 15° / 7.5° per element, the same for plain
+///    MITC4 and for the DKT triangle; refine across such a sector, not along it.
+///  - Under a point load the Reissner–Mindlin shear deflection is unbounded (grows as
+///    ln(1/size)): the pinched cylinder (R/t = 100) settles 1.5 % above the thin-shell
+///    reference, and converges to it when κGh is made large.
 #include <array>
 #include <carbody/elements/element_matrices.hpp>
 #include <carbody/elements/shell_section.hpp>

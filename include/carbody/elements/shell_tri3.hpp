@@ -23,7 +23,12 @@
 /// a degenerate triangle or invalid section data. Accuracy: bending is excellent (thin cantilever
 /// strip within 0.1 %); the Allman membrane needs several triangles across a web in in-plane
 /// bending (cantilever strip, δ/δ_beam = 0.73 with 10 × 1 cells, 0.96 with 40 × 4; a CST gives 0.25
-/// and 0.84): prefer quads in webs.
+/// and 0.84): prefer quads in webs. One element across a symmetric sector is soft by O(θ²) as
+/// for the quad (shell_mitc4.hpp; −6.5 % on a 30° sector of a clamped 12-gon). On the
+/// circular-plate peer deck's centre triangle (h/l = 0.25 … 0.5, edge shear factor
+/// 12D/(κGhl²) = 0.2 … 0.8) DKT is stiffer than a Reissner–Mindlin triangle would be, yet the
+/// deck's gap to Nastran is not in the triangle: shrinking it 64× in area moves the fundamental
+/// by 0.05 % (validation/README.md, "Coarse-mesh shells, round 3").
 #include <array>
 #include <carbody/elements/element_matrices.hpp>
 #include <carbody/elements/shell_section.hpp>

@@ -146,7 +146,9 @@ TEST(ShellObstacleCourse, PinchedCylinderWithRigidDiaphragms) {
   for (int n : {4, 8, 16, 32}) {
     // The point load makes this the slowest case of the course for four-node elements: 8 per
     // side reach 0.95, 16 per side 1.021 and 32 per side 1.018 (the discretised model settles
-    // 1.8 % above the thin-shell reference; plain MITC4: 0.74, 0.93, 0.99), so 2.5 % at 16 and 32.
+    // 1.5 % above the thin-shell reference; plain MITC4: 0.74, 0.93, 0.99), so 2.5 % at 16 and 32.
+    // The excess is the Reissner–Mindlin shear deflection under the point load (it scales with
+    // 1/κGh; with κGh × 100 the same meshes reach 1.0004 at 128 per side, validation/README.md).
     const double ratio = report("pinched cylinder", n, pinched_cylinder(n), 1.8248e-5);
     if (n == 16 || n == 32) {
       EXPECT_NEAR(ratio, 1.0, 0.025);
