@@ -27,6 +27,18 @@ long anon_huge_pages_kb() {
   return -1;
 }
 
+/// thp_fault_fallback of /proc/vmstat: page faults (of any process) that asked for a huge page
+/// and got small pages because the kernel had no free 2 MiB page; −1 if unreadable.
+long huge_page_fallbacks() {
+  std::ifstream vmstat("/proc/vmstat");
+  std::string key;
+  long value = 0;
+  while (vmstat >> key >> value) {
+    if (key == "thp_fault_fallback") return value;
+  }
+  return -1;
+}
+
 std::string transparent_hugepage_mode() {
   std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
   std::stringstream text;
@@ -49,13 +61,21 @@ TEST(HugePages, ALargeAllocationIsBackedByHugePages) {
     GTEST_SKIP() << "transparent huge pages are off on this kernel: " << mode;
   const long before = anon_huge_pages_kb();
   if (before < 0) GTEST_SKIP() << "no /proc/self/smaps_rollup";
+  const long fallbacks_before = huge_page_fallbacks();
   constexpr std::size_t kBytes = std::size_t{64} << 20;  // above glibc's 32 MB mmap threshold
   // volatile: the allocation and the writes must happen (a compiler may elide malloc + free).
   auto* volatile block = static_cast<char*>(std::malloc(kBytes));
   ASSERT_NE(block, nullptr);
   for (std::size_t i = 0; i < kBytes; i += 4096) block[i] = 1;  // fault every page in
   const long after = anon_huge_pages_kb();
+  const long fallbacks_after = huge_page_fallbacks();
   std::free(block);
+  // The kernel gives huge pages only while it has free 2 MiB blocks: on a machine whose memory is
+  // full or fragmented the faults fall back to small pages, which says nothing about the tunable.
+  if (after - before < static_cast<long>(kBytes / 1024 / 2) && fallbacks_before >= 0 &&
+      fallbacks_after > fallbacks_before)
+    GTEST_SKIP() << "no free huge pages (thp_fault_fallback " << fallbacks_before << " -> "
+                 << fallbacks_after << "): memory full or fragmented";
   // At least half of the block on 2 MiB pages (its ends need not be aligned to 2 MiB).
   EXPECT_GE(after - before, static_cast<long>(kBytes / 1024 / 2))
       << "AnonHugePages " << before << " -> " << after << " kB";
