@@ -266,6 +266,8 @@ std::string request_repr(const ModalRequest& request) {
 }  // namespace
 }  // namespace carbody
 
+// long-function: the module's binding table, one .def (with its docstring) per bound type,
+// function and property; the work is in the functions above, the table only names them.
 PYBIND11_MODULE(carbody, m) {
   using namespace carbody;
   m.doc() =
