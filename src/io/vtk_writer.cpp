@@ -335,8 +335,10 @@ std::string mode_array_name(int mode, double frequency, int n_modes) {
   return name.str();
 }
 
-void write_mode_files(const std::string& out_dir, const Model& model, const SolveOutcome& outcome,
-                      const quality::QualityReport* quality, const VtkOutputOptions& options) {
+namespace {
+
+void check_inputs(const Model& model, const SolveOutcome& outcome,
+                  const quality::QualityReport* quality, const VtkOutputOptions& options) {
   const Mesh& mesh = model.mesh;
   const ModalResult& modal = outcome.modal;
   const int n_nodes = mesh.n_nodes();
@@ -359,20 +361,11 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
                     "VTK output: the quality report has " << quality->element_values[0].size()
                                                           << " cells, the mesh " << mesh.n_cells());
   }
+}
 
-  std::error_code error;
-  const fs::path directory(out_dir);
-  const fs::path anim_directory = directory / "modes_anim";
-  fs::create_directories(anim_directory, error);
-  CARBODY_REQUIRE(!error, out_dir << ": cannot create the output directory '"
-                                  << anim_directory.string() << "' (" << error.message() << ")");
-
-  const CellTable cells = build_cells(model);
-  const double diagonal = model_diagonal(mesh);
-
-  // --- modes.vtu -------------------------------------------------------------------------------
-  vtkSmartPointer<vtkUnstructuredGrid> grid = build_grid(mesh, cells, true);
-  vtkCellData* cell_data = grid->GetCellData();
+/// Cell data of modes.vtu: the entity arrays and, with a report, the quality metrics.
+void add_cell_arrays(const Mesh& mesh, const CellTable& cells,
+                     const quality::QualityReport* quality, vtkCellData* cell_data) {
   cell_data->AddArray(int_array("element_kind", cells.kind));
   cell_data->AddArray(int_array("group_id", cells.group));
   cell_data->AddArray(int_array("section_id", cells.section));
@@ -385,76 +378,89 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
     cell_data->AddArray(ids);
   }
   cell_data->AddArray(int_array("entity_index", cells.entity_index));
-  if (quality) {
-    const auto extra = static_cast<std::size_t>(cells.size() - mesh.n_cells());
-    for (quality::ShellMetric metric : quality::all_shell_metrics()) {
-      std::vector<double> values = quality->values(metric);
-      CARBODY_REQUIRE(values.size() == static_cast<std::size_t>(mesh.n_cells()),
-                      "VTK output: quality metric '" << quality::shell_metric_info(metric).key
-                                                     << "' has " << values.size() << " values for "
-                                                     << mesh.n_cells() << " cells");
-      // A metric that applies to no cell (e.g. the triangles' equilateral-area skewness on a
-      // quad-only mesh) is left out: an all-NaN array has no range, and ParaView shows it as
-      // [1e+299, -1e+299].
-      if (std::none_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
-        continue;
-      values.resize(values.size() + extra, std::numeric_limits<double>::quiet_NaN());
-      cell_data->AddArray(double_array(quality::shell_metric_info(metric).key, values));
-    }
-    std::vector<int> status(cells.size(), -1);
-    for (int c = 0; c < mesh.n_cells(); ++c)
-      status[c] = static_cast<int>(quality->element_status[c]);
-    cell_data->AddArray(int_array("quality_status", status));
+  if (!quality) return;
+  const auto extra = static_cast<std::size_t>(cells.size() - mesh.n_cells());
+  for (quality::ShellMetric metric : quality::all_shell_metrics()) {
+    std::vector<double> values = quality->values(metric);
+    CARBODY_REQUIRE(values.size() == static_cast<std::size_t>(mesh.n_cells()),
+                    "VTK output: quality metric '" << quality::shell_metric_info(metric).key
+                                                   << "' has " << values.size() << " values for "
+                                                   << mesh.n_cells() << " cells");
+    // A metric that applies to no cell (e.g. the triangles' equilateral-area skewness on a
+    // quad-only mesh) is left out: an all-NaN array has no range, and ParaView shows it as
+    // [1e+299, -1e+299].
+    if (std::none_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
+      continue;
+    values.resize(values.size() + extra, std::numeric_limits<double>::quiet_NaN());
+    cell_data->AddArray(double_array(quality::shell_metric_info(metric).key, values));
   }
+  std::vector<int> status(cells.size(), -1);
+  for (int c = 0; c < mesh.n_cells(); ++c) status[c] = static_cast<int>(quality->element_status[c]);
+  cell_data->AddArray(int_array("quality_status", status));
+}
 
-  vtkPointData* point_data = grid->GetPointData();
-  {
-    vtkNew<vtkTypeInt64Array> ids;
-    ids->SetName("node_id");
-    ids->SetNumberOfValues(n_nodes);
-    for (int n = 0; n < n_nodes; ++n) ids->SetValue(n, mesh.node_id(n));
-    point_data->AddArray(ids);
-  }
+/// Per mode: what the field data and the animation need.
+struct ModeTable {
+  std::vector<double> frequencies, omega2, scales;
+  std::vector<int> mode_numbers, bases;
+  std::vector<std::string> names;
+  Eigen::MatrixXd animated;  ///< normalised translations of the animated modes (3 per node)
+};
 
-  const int n_animated = std::min(n_modes, options.max_animated_modes);
-  Eigen::MatrixXd animated(3 * static_cast<Eigen::Index>(n_nodes),
-                           n_animated);  // normalised translations
-  std::vector<double> frequencies(n_modes), omega2(n_modes), scales(n_modes);
-  std::vector<int> mode_numbers(n_modes), bases(n_modes);
-  std::vector<std::string> names(n_modes);
+/// The point arrays of every mode (translation and rotation, display-scaled) into `point_data`.
+ModeTable add_mode_arrays(const Mesh& mesh, const SolveOutcome& outcome, int n_animated,
+                          const VtkOutputOptions& options, vtkPointData* point_data) {
+  const ModalResult& modal = outcome.modal;
+  const int n_nodes = mesh.n_nodes();
+  const int n_modes = static_cast<int>(modal.modes.cols());
+  const double diagonal = model_diagonal(mesh);
+  ModeTable table;
+  table.animated.resize(3 * static_cast<Eigen::Index>(n_nodes), n_animated);
+  table.frequencies.resize(n_modes);
+  table.omega2.resize(n_modes);
+  table.scales.resize(n_modes);
+  table.mode_numbers.resize(n_modes);
+  table.bases.resize(n_modes);
+  table.names.resize(n_modes);
   for (int i = 0; i < n_modes; ++i) {
     const Eigen::VectorXd nodal = outcome.dofs->expand(modal.modes.col(i));
     CARBODY_REQUIRE(nodal.size() == static_cast<Eigen::Index>(kDofsPerNode) * n_nodes,
                     "VTK output: mode " << i + 1 << " expands to " << nodal.size()
                                         << " values, expected " << kDofsPerNode * n_nodes);
     const DisplayScale scale = display_scale(nodal, n_nodes, diagonal);
-    omega2[i] = modal.omega2(i);
-    frequencies[i] = frequency_hz(omega2[i]);
-    scales[i] = scale.factor;
-    bases[i] = scale.basis;
-    mode_numbers[i] = i + 1;
-    names[i] = mode_array_name(i, frequencies[i], n_modes);
+    table.omega2[i] = modal.omega2(i);
+    table.frequencies[i] = frequency_hz(table.omega2[i]);
+    table.scales[i] = scale.factor;
+    table.bases[i] = scale.basis;
+    table.mode_numbers[i] = i + 1;
+    table.names[i] = mode_array_name(i, table.frequencies[i], n_modes);
     vtkSmartPointer<vtkDataArray> translation =
-        vector_array(names[i], n_nodes, options.double_precision);
+        vector_array(table.names[i], n_nodes, options.double_precision);
     vtkSmartPointer<vtkDataArray> rotation =
-        vector_array(names[i] + "_rotation", n_nodes, options.double_precision);
+        vector_array(table.names[i] + "_rotation", n_nodes, options.double_precision);
     for (int n = 0; n < n_nodes; ++n) {
       const auto base = static_cast<Eigen::Index>(kDofsPerNode) * n;
       for (int k = 0; k < 3; ++k) {
         translation->SetComponent(n, k, scale.factor * nodal(base + k));
         rotation->SetComponent(n, k, scale.factor * nodal(base + 3 + k));
-        if (i < n_animated) animated(3 * n + k, i) = scale.factor * nodal(base + k);
+        if (i < n_animated) table.animated(3 * n + k, i) = scale.factor * nodal(base + k);
       }
     }
     point_data->AddArray(translation);
     point_data->AddArray(rotation);
   }
-  if (n_modes > 0) point_data->SetActiveVectors(names[0].c_str());
+  if (n_modes > 0) point_data->SetActiveVectors(table.names[0].c_str());
+  return table;
+}
 
-  vtkFieldData* field_data = grid->GetFieldData();
-  field_data->AddArray(int_array("mode_number", mode_numbers));
-  field_data->AddArray(double_array("frequencies_hz", frequencies));
-  field_data->AddArray(double_array("omega2", omega2));
+/// Field data of modes.vtu: the modal table, participation, labels and the legends.
+void add_field_data(const Model& model, const SolveOutcome& outcome, const ModeTable& table,
+                    bool with_quality, vtkFieldData* field_data) {
+  const Mesh& mesh = model.mesh;
+  const int n_modes = static_cast<int>(outcome.modal.modes.cols());
+  field_data->AddArray(int_array("mode_number", table.mode_numbers));
+  field_data->AddArray(double_array("frequencies_hz", table.frequencies));
+  field_data->AddArray(double_array("omega2", table.omega2));
   const ParticipationTable& participation = outcome.participation;
   if (participation.generalized_mass.size() == n_modes && n_modes > 0) {
     field_data->AddArray(double_array(
@@ -472,10 +478,10 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
     for (int j = 0; j < 6; ++j) effective->SetComponentName(j, kDirections[j]);
     field_data->AddArray(effective);
   }
-  field_data->AddArray(double_array("scale_factors", scales));
-  field_data->AddArray(int_array("scale_basis", bases));
+  field_data->AddArray(double_array("scale_factors", table.scales));
+  field_data->AddArray(int_array("scale_basis", table.bases));
   field_data->AddArray(string_array("scale_basis_legend", {"translation", "rotation"}));
-  field_data->AddArray(string_array("mode_array_names", names));
+  field_data->AddArray(string_array("mode_array_names", table.names));
   if (!outcome.labels.empty()) {
     std::vector<std::string> labels, secondary;
     std::vector<double> fractions, secondary_fractions, components;
@@ -524,16 +530,14 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
     field_data->AddArray(string_array("spring_names", springs));
     field_data->AddArray(string_array("rigid_link_names", links));
   }
-  if (quality)
+  if (with_quality)
     field_data->AddArray(string_array("quality_status_legend", {"pass", "warn", "fail"}));
+}
 
-  write_grid_atomically(grid, (directory / "modes.vtu").string(), Compression::ZLibFastest);
-  grid = nullptr;  // release the mode arrays before the step files
-
-  // --- modes_anim/ and modes.pvd ---------------------------------------------------------------
-  const int steps = options.phase_steps;
-  std::vector<double> phase(steps);
-  std::vector<int> canonical(steps);
+/// The phase factors sin(2πk/N) of the steps and, per step, the first step with the same factor.
+void phase_steps(int steps, std::vector<double>& phase, std::vector<int>& canonical) {
+  phase.resize(steps);
+  canonical.resize(steps);
   for (int k = 0; k < steps; ++k) {
     phase[k] = std::sin(2.0 * kPi * k / steps);
     canonical[k] = k;
@@ -544,78 +548,67 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
       }
     }
   }
+}
 
-  // Step files: one job per (mode, distinct phase), spread over the hardware threads. Each
-  // thread writes from its own deep copy of the step grid (points, cells, cell data), with its own
-  // writer: the files are independent, and zlib compression of 9 files per mode is most of the
-  // output time of a large model. Not a shallow copy: the XML writer caches each array's range in
-  // the array's vtkInformation, created on first use, so threads writing shared arrays race on it
-  // (an intermittent segmentation fault in vtkXMLWriter::WriteCellDataAppendedData, seen once in
-  // the regression suite). Memory: one grid per thread (~60 bytes a cell, 24 a node).
-  std::vector<std::pair<int, int>> jobs;  // (mode index, phase step)
-  for (int i = 0; i < n_animated; ++i)
-    for (int k = 0; k < steps; ++k)
-      if (canonical[k] == k) jobs.emplace_back(i, k);
-  std::set<std::string> written;
-  for (const auto& [i, k] : jobs) written.insert(step_file_name(i, k, n_modes, steps));
-  if (!jobs.empty()) {
-    vtkSmartPointer<vtkUnstructuredGrid> step_grid = build_grid(mesh, cells, false);
-    step_grid->GetCellData()->AddArray(int_array("element_kind", cells.kind));
-    step_grid->GetCellData()->AddArray(int_array("group_id", cells.group));
-    const int n_threads = static_cast<int>(
-        std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, jobs.size()));
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(n_threads));
-    auto worker = [&](int thread) {
-      try {
-        auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-        grid->DeepCopy(step_grid);
-        for (std::size_t job = next++; job < jobs.size(); job = next++) {
-          const auto [i, k] = jobs[job];
-          const double factor = options.animation_amplitude * phase[k];
-          vtkSmartPointer<vtkDataArray> displacement =
-              vector_array("displacement", n_nodes, options.double_precision);
-          for (int n = 0; n < n_nodes; ++n) {
-            for (int c = 0; c < 3; ++c)
-              displacement->SetComponent(n, c, factor * animated(3 * n + c, i));
-          }
-          grid->GetPointData()->AddArray(displacement);  // replaces the previous step's array
-          grid->GetPointData()->SetActiveVectors("displacement");
-          vtkFieldData* step_field = grid->GetFieldData();
-          step_field->AddArray(int_array("mode_number", {i + 1}));
-          step_field->AddArray(double_array("frequency_hz", {frequencies[i]}));
-          step_field->AddArray(double_array("phase_factor", {phase[k]}));
-          write_grid_atomically(grid,
-                                (anim_directory / step_file_name(i, k, n_modes, steps)).string(),
-                                Compression::LZ4);
+/// Step files: one job per (mode, distinct phase), spread over the hardware threads. Each
+/// thread writes from its own deep copy of the step grid (points, cells, cell data), with its own
+/// writer: the files are independent, and zlib compression of 9 files per mode is most of the
+/// output time of a large model. Not a shallow copy: the XML writer caches each array's range in
+/// the array's vtkInformation, created on first use, so threads writing shared arrays race on it
+/// (an intermittent segmentation fault in vtkXMLWriter::WriteCellDataAppendedData, seen once in
+/// the regression suite). Memory: one grid per thread (~60 bytes a cell, 24 a node).
+void write_step_files(const Mesh& mesh, const CellTable& cells, const ModeTable& table,
+                      const std::vector<std::pair<int, int>>& jobs,
+                      const std::vector<double>& phase, int n_modes,
+                      const VtkOutputOptions& options, const fs::path& anim_directory) {
+  const int n_nodes = mesh.n_nodes();
+  const int steps = options.phase_steps;
+  const Eigen::MatrixXd& animated = table.animated;
+  const std::vector<double>& frequencies = table.frequencies;
+  vtkSmartPointer<vtkUnstructuredGrid> step_grid = build_grid(mesh, cells, false);
+  step_grid->GetCellData()->AddArray(int_array("element_kind", cells.kind));
+  step_grid->GetCellData()->AddArray(int_array("group_id", cells.group));
+  const int n_threads = static_cast<int>(
+      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, jobs.size()));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(n_threads));
+  auto worker = [&](int thread) {
+    try {
+      auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      grid->DeepCopy(step_grid);
+      for (std::size_t job = next++; job < jobs.size(); job = next++) {
+        const auto [i, k] = jobs[job];
+        const double factor = options.animation_amplitude * phase[k];
+        vtkSmartPointer<vtkDataArray> displacement =
+            vector_array("displacement", n_nodes, options.double_precision);
+        for (int n = 0; n < n_nodes; ++n) {
+          for (int c = 0; c < 3; ++c)
+            displacement->SetComponent(n, c, factor * animated(3 * n + c, i));
         }
-      } catch (...) {
-        failures[static_cast<std::size_t>(thread)] = std::current_exception();
-        next = jobs.size();  // the other threads stop after their current file
+        grid->GetPointData()->AddArray(displacement);  // replaces the previous step's array
+        grid->GetPointData()->SetActiveVectors("displacement");
+        vtkFieldData* step_field = grid->GetFieldData();
+        step_field->AddArray(int_array("mode_number", {i + 1}));
+        step_field->AddArray(double_array("frequency_hz", {frequencies[i]}));
+        step_field->AddArray(double_array("phase_factor", {phase[k]}));
+        write_grid_atomically(grid,
+                              (anim_directory / step_file_name(i, k, n_modes, steps)).string(),
+                              Compression::LZ4);
       }
-    };
-    run_on_threads(n_threads, worker);
-    for (const std::exception_ptr& failure : failures)
-      if (failure) std::rethrow_exception(failure);
-  }
-
-  // Stale step files of an earlier run (more modes or other phase steps).
-  for (const fs::directory_entry& entry : fs::directory_iterator(anim_directory, error)) {
-    const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, step_file_pattern()) && !written.count(name)) {
-      std::error_code ignored;
-      fs::remove(entry.path(), ignored);
+    } catch (...) {
+      failures[static_cast<std::size_t>(thread)] = std::current_exception();
+      next = jobs.size();  // the other threads stop after their current file
     }
-  }
+  };
+  run_on_threads(n_threads, worker);
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+}
 
-  const fs::path pvd_path = directory / "modes.pvd";
-  const fs::path script_path = directory / "open_in_paraview.py";
-  if (n_animated == 0) {
-    std::error_code ignored;
-    fs::remove(pvd_path, ignored);  // a stale series would show modes of another run
-    fs::remove(script_path, ignored);
-    return;
-  }
+/// modes.pvd: the series of the step files, timestep = mode + k/N.
+void write_pvd(const fs::path& pvd_path, const std::vector<int>& canonical, int n_animated,
+               int n_modes, const VtkOutputOptions& options) {
+  const int steps = options.phase_steps;
   write_file_atomically(pvd_path.string(), [&](std::ostream& out) {
     out << "<?xml version=\"1.0\"?>\n"
         << "<!-- carbody mode animation. timestep = mode + k/" << steps
@@ -638,11 +631,79 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
     }
     out << "  </Collection>\n</VTKFile>\n";
   });
+}
+
+}  // namespace
+
+void write_mode_files(const std::string& out_dir, const Model& model, const SolveOutcome& outcome,
+                      const quality::QualityReport* quality, const VtkOutputOptions& options) {
+  check_inputs(model, outcome, quality, options);
+  const Mesh& mesh = model.mesh;
+  const int n_modes = static_cast<int>(outcome.modal.modes.cols());
+
+  std::error_code error;
+  const fs::path directory(out_dir);
+  const fs::path anim_directory = directory / "modes_anim";
+  fs::create_directories(anim_directory, error);
+  CARBODY_REQUIRE(!error, out_dir << ": cannot create the output directory '"
+                                  << anim_directory.string() << "' (" << error.message() << ")");
+
+  const CellTable cells = build_cells(model);
+
+  // modes.vtu
+  vtkSmartPointer<vtkUnstructuredGrid> grid = build_grid(mesh, cells, true);
+  add_cell_arrays(mesh, cells, quality, grid->GetCellData());
+  vtkPointData* point_data = grid->GetPointData();
+  {
+    vtkNew<vtkTypeInt64Array> ids;
+    ids->SetName("node_id");
+    ids->SetNumberOfValues(mesh.n_nodes());
+    for (int n = 0; n < mesh.n_nodes(); ++n) ids->SetValue(n, mesh.node_id(n));
+    point_data->AddArray(ids);
+  }
+  const int n_animated = std::min(n_modes, options.max_animated_modes);
+  const ModeTable table = add_mode_arrays(mesh, outcome, n_animated, options, point_data);
+  add_field_data(model, outcome, table, quality != nullptr, grid->GetFieldData());
+  write_grid_atomically(grid, (directory / "modes.vtu").string(), Compression::ZLibFastest);
+  grid = nullptr;  // release the mode arrays before the step files
+
+  // modes_anim/ and modes.pvd
+  const int steps = options.phase_steps;
+  std::vector<double> phase;
+  std::vector<int> canonical;
+  phase_steps(steps, phase, canonical);
+  std::vector<std::pair<int, int>> jobs;  // (mode index, phase step)
+  for (int i = 0; i < n_animated; ++i)
+    for (int k = 0; k < steps; ++k)
+      if (canonical[k] == k) jobs.emplace_back(i, k);
+  std::set<std::string> written;
+  for (const auto& [i, k] : jobs) written.insert(step_file_name(i, k, n_modes, steps));
+  if (!jobs.empty())
+    write_step_files(mesh, cells, table, jobs, phase, n_modes, options, anim_directory);
+
+  // Stale step files of an earlier run (more modes or other phase steps).
+  for (const fs::directory_entry& entry : fs::directory_iterator(anim_directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, step_file_pattern()) && !written.count(name)) {
+      std::error_code ignored;
+      fs::remove(entry.path(), ignored);
+    }
+  }
+
+  const fs::path pvd_path = directory / "modes.pvd";
+  const fs::path script_path = directory / "open_in_paraview.py";
+  if (n_animated == 0) {
+    std::error_code ignored;
+    fs::remove(pvd_path, ignored);  // a stale series would show modes of another run
+    fs::remove(script_path, ignored);
+    return;
+  }
+  write_pvd(pvd_path, canonical, n_animated, n_modes, options);
 
   ParaviewScriptOptions script;
   for (int i = 0; i < n_animated; ++i) {
     const bool labelled = outcome.labels.size() == static_cast<std::size_t>(n_modes);
-    script.modes.push_back({i + 1, frequencies[i],
+    script.modes.push_back({i + 1, table.frequencies[i],
                             labelled ? outcome.labels[static_cast<std::size_t>(i)].text() : ""});
   }
   script.first_flexible_mode = std::clamp(outcome.rigid.found + 1, 1, n_animated);
