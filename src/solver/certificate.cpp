@@ -8,52 +8,146 @@
 
 namespace carbody::modal_detail {
 
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// λ_upper and λ_upper+1 (1-based) of `pairs` coincide: one repeated eigenvalue
+/// (kClusterRelativeGap, relative to |σ| near zero).
+bool same_eigenvalue(const EigenPairs& pairs, Index upper, double sigma) {
+  const double lower_value = pairs.omega2[upper - 1];
+  const double upper_value = pairs.omega2[upper];
+  const double scale = std::max({std::abs(lower_value), std::abs(upper_value), std::abs(sigma)});
+  return upper_value - lower_value <= kClusterRelativeGap * scale;
+}
+
+/// A band: the modes found up to ω²_high (`below_top` of them) must number ν(ω²_high).
+Verdict certify_band(Certifier& c, Index below_top) {
+  // Band: the modes found up to ω²_high must number ν(ω²_high).
+  if (!c.plan.band_counted && !c.top_count) {
+    SturmCountResult count;
+    if (!c.counted_sturm(c.plan.omega2_high, count)) {
+      c.failure = "Sturm count at the band's upper end failed: " + count.message;
+      return Verdict::Contradiction;
+    }
+    c.null_pivot_note(count, "band's upper end");
+    c.top_count = count;
+  }
+  const int band_count = c.plan.band_counted ? c.plan.n_band : c.top_count->negative_pivots;
+  c.log("certificate: ", below_top, " modes with f <= ", c.plan.f_high_hz(), " Hz, Sturm count ",
+        band_count);
+  c.accepted_count = below_top;
+  c.certified_shift = c.plan.omega2_high;
+  c.certified_count = band_count;
+  c.band_bound = true;
+  if (below_top == band_count) return Verdict::Certified;
+  std::ostringstream message;
+  message << "Sturm mismatch: " << below_top << " modes found with f <= " << c.plan.f_high_hz()
+          << " Hz, Sturm count " << band_count << ".";
+  c.failure = message.str();
+  c.missing = band_count - below_top;
+  return below_top < band_count ? Verdict::Missing : Verdict::Contradiction;
+}
+
+/// Every mode of the model is wanted: there is no gap above the last one; the count at +∞ is n
+/// by definition, and n pairs that pass the checks are all of them.
+Verdict certify_whole_space(Certifier& c, const EigenPairs& pairs) {
+  c.accepted_count = std::min(pairs.size(), c.n);
+  c.certified_shift = kInfinity;
+  c.certified_count = static_cast<int>(c.n);
+  if (pairs.size() >= c.n) return Verdict::Certified;
+  c.missing = c.n - pairs.size();
+  c.failure = "only " + std::to_string(pairs.size()) + " of the model's " + std::to_string(c.n) +
+              " modes converged.";
+  return Verdict::Missing;
+}
+
+/// Mode k_max is one copy of a repeated eigenvalue: the count goes above the whole cluster and
+/// k_max of its copies are reported (as asked; which copies is immaterial, they span one
+/// eigenspace with the rest of the cluster).
+Verdict certify_above_cluster(Certifier& c, const EigenPairs& pairs, double sigma) {
+  const Index k_max = c.plan.k_max;
+  Index top = k_max;
+  while (top + 1 < pairs.size() && same_eigenvalue(pairs, top, sigma)) ++top;
+  if (top + 1 >= pairs.size() && same_eigenvalue(pairs, top, sigma)) {
+    c.missing = std::max<Index>(4, top - k_max);
+    c.accepted_count = k_max;
+    c.failure = "mode " + std::to_string(k_max) +
+                " is in a repeated eigenvalue whose end was not reached by the converged modes.";
+    return Verdict::Missing;
+  }
+  const double midpoint = 0.5 * (pairs.omega2[top - 1] + pairs.omega2[top]);
+  SturmCountResult above;
+  if (!c.counted_sturm(midpoint, above)) {
+    c.failure = "Sturm count above the repeated eigenvalue failed: " + above.message;
+    return Verdict::Contradiction;
+  }
+  c.log("Sturm count at ", frequency_hz(midpoint),
+        " Hz (above the repeated eigenvalue, between "
+        "modes ",
+        top, " and ", top + 1, "): ", above.negative_pivots);
+  c.certified_shift = midpoint;
+  c.certified_count = above.negative_pivots;
+  c.accepted_count = k_max;
+  c.certified_gap_below = top;
+  if (above.negative_pivots == top) {
+    c.notes += " Mode " + std::to_string(k_max - c.plan.count_low) +
+               " is one copy of a repeated eigenvalue (modes up to " +
+               std::to_string(top - c.plan.count_low) +
+               "): the count is taken above it and the modes asked for are reported.";
+    return Verdict::Certified;
+  }
+  std::ostringstream message;
+  message << "Sturm mismatch: " << top << " modes found below " << frequency_hz(midpoint)
+          << " Hz, Sturm count " << above.negative_pivots << ".";
+  c.failure = message.str();
+  c.missing = above.negative_pivots - top;
+  return above.negative_pivots > top ? Verdict::Missing : Verdict::Contradiction;
+}
+
+/// The count in the gap above mode k (k_max, or below the repeated eigenvalue a cap splits).
+Verdict certify_in_gap(Certifier& c, const EigenPairs& pairs, Index k) {
+  const Index k_max = c.plan.k_max;
+  const double midpoint = 0.5 * (pairs.omega2[k - 1] + pairs.omega2[k]);
+  SturmCountResult mid_count;
+  if (!c.counted_sturm(midpoint, mid_count)) {
+    c.failure = "Sturm count between modes " + std::to_string(k) + " and " + std::to_string(k + 1) +
+                " failed: " + mid_count.message;
+    return Verdict::Contradiction;
+  }
+  c.log("Sturm count at ", frequency_hz(midpoint), " Hz (between modes ", k, " and ", k + 1,
+        "): ", mid_count.negative_pivots);
+  c.certified_shift = midpoint;
+  c.certified_count = mid_count.negative_pivots;
+  c.accepted_count = k;
+  c.certified_gap_below = k;
+  if (mid_count.negative_pivots == k) {
+    if (k < k_max) {
+      c.notes += " The mode count " + std::to_string(k_max - c.plan.count_low) +
+                 " splits a repeated eigenvalue: " + std::to_string(k - c.plan.count_low) +
+                 " modes reported.";
+    }
+    return Verdict::Certified;
+  }
+  std::ostringstream message;
+  message << "Sturm mismatch: " << k << " modes found below " << frequency_hz(midpoint)
+          << " Hz, Sturm count " << mid_count.negative_pivots << ".";
+  c.failure = message.str();
+  c.missing = mid_count.negative_pivots - k;
+  return mid_count.negative_pivots > k ? Verdict::Missing : Verdict::Contradiction;
+}
+
+}  // namespace
+
 Verdict Certifier::apply(const EigenPairs& pairs, double sigma) {
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
   Index below_top = 0;
   while (below_top < pairs.size() && pairs.omega2[below_top] <= plan.omega2_high) ++below_top;
   const bool top_first =
       !plan.band_counted && has_top && below_top < pairs.size() && below_top <= plan.k_max;
-  if (!plan.gap || top_first) {
-    // Band: the modes found up to ω²_high must number ν(ω²_high).
-    if (!plan.band_counted && !top_count) {
-      SturmCountResult count;
-      if (!counted_sturm(plan.omega2_high, count)) {
-        failure = "Sturm count at the band's upper end failed: " + count.message;
-        return Verdict::Contradiction;
-      }
-      null_pivot_note(count, "band's upper end");
-      top_count = count;
-    }
-    const int band_count = plan.band_counted ? plan.n_band : top_count->negative_pivots;
-    log("certificate: ", below_top, " modes with f <= ", plan.f_high_hz(), " Hz, Sturm count ",
-        band_count);
-    accepted_count = below_top;
-    certified_shift = plan.omega2_high;
-    certified_count = band_count;
-    band_bound = true;
-    if (below_top == band_count) return Verdict::Certified;
-    std::ostringstream message;
-    message << "Sturm mismatch: " << below_top << " modes found with f <= " << plan.f_high_hz()
-            << " Hz, Sturm count " << band_count << ".";
-    failure = message.str();
-    missing = band_count - below_top;
-    return below_top < band_count ? Verdict::Missing : Verdict::Contradiction;
-  }
+  if (!plan.gap || top_first) return certify_band(*this, below_top);
   band_bound = false;
   const Index k_max = plan.k_max;
-  if (k_max >= n) {
-    // Every mode of the model is wanted: there is no gap above the last one; the count at +∞
-    // is n by definition, and n pairs that pass the checks are all of them.
-    accepted_count = std::min(pairs.size(), n);
-    certified_shift = kInfinity;
-    certified_count = static_cast<int>(n);
-    if (pairs.size() >= n) return Verdict::Certified;
-    missing = n - pairs.size();
-    failure = "only " + std::to_string(pairs.size()) + " of the model's " + std::to_string(n) +
-              " modes converged.";
-    return Verdict::Missing;
-  }
+  if (k_max >= n) return certify_whole_space(*this, pairs);
   if (pairs.size() < k_max + 1) {
     missing = k_max + 1 - pairs.size();
     accepted_count = std::min(pairs.size(), k_max);  // returned uncertified if retries run out
@@ -63,88 +157,16 @@ Verdict Certifier::apply(const EigenPairs& pairs, double sigma) {
     failure = message.str();
     return Verdict::Missing;
   }
-  // Back off below a repeated eigenvalue that the count would split (kClusterRelativeGap).
-  Index k = k_max;
-  auto same_eigenvalue = [&](Index upper) {  // λ_upper and λ_upper+1 (1-based) coincide
-    const double lower_value = pairs.omega2[upper - 1];
-    const double upper_value = pairs.omega2[upper];
-    const double scale = std::max({std::abs(lower_value), std::abs(upper_value), std::abs(sigma)});
-    return upper_value - lower_value <= kClusterRelativeGap * scale;
-  };
-  // A cap (max_modes) inside a repeated eigenvalue backs off below it (further down), unless the
-  // cluster is the lowest one asked for (max_modes 3 on a free body: the six rigid modes),
-  // where nothing would be left; a count N, and such a cap, go above the cluster instead.
-  Index below_cluster = k;
-  while (below_cluster > plan.count_low && same_eigenvalue(below_cluster)) --below_cluster;
-  if (same_eigenvalue(k) && (!plan.cap_is_max_modes || below_cluster == plan.count_low)) {
-    // Mode N is one copy of a repeated eigenvalue: the count goes above the whole cluster and N
-    // of its copies are reported (as asked; which copies is immaterial, they span one
-    // eigenspace with the rest of the cluster).
-    Index top = k;
-    while (top + 1 < pairs.size() && same_eigenvalue(top)) ++top;
-    if (top + 1 >= pairs.size() && same_eigenvalue(top)) {
-      missing = std::max<Index>(4, top - k_max);
-      accepted_count = k_max;
-      failure = "mode " + std::to_string(k_max) +
-                " is in a repeated eigenvalue whose end was not reached by the converged modes.";
-      return Verdict::Missing;
-    }
-    const double midpoint = 0.5 * (pairs.omega2[top - 1] + pairs.omega2[top]);
-    SturmCountResult above;
-    if (!counted_sturm(midpoint, above)) {
-      failure = "Sturm count above the repeated eigenvalue failed: " + above.message;
-      return Verdict::Contradiction;
-    }
-    log("Sturm count at ", frequency_hz(midpoint),
-        " Hz (above the repeated eigenvalue, between "
-        "modes ",
-        top, " and ", top + 1, "): ", above.negative_pivots);
-    certified_shift = midpoint;
-    certified_count = above.negative_pivots;
-    accepted_count = k_max;
-    certified_gap_below = top;
-    if (above.negative_pivots == top) {
-      notes += " Mode " + std::to_string(k_max - plan.count_low) +
-               " is one copy of a repeated eigenvalue (modes up to " +
-               std::to_string(top - plan.count_low) +
-               "): the count is taken above it and the modes asked for are reported.";
-      return Verdict::Certified;
-    }
-    std::ostringstream message;
-    message << "Sturm mismatch: " << top << " modes found below " << frequency_hz(midpoint)
-            << " Hz, Sturm count " << above.negative_pivots << ".";
-    failure = message.str();
-    missing = above.negative_pivots - top;
-    return above.negative_pivots > top ? Verdict::Missing : Verdict::Contradiction;
-  }
-  k = below_cluster;
-  const double midpoint = 0.5 * (pairs.omega2[k - 1] + pairs.omega2[k]);
-  SturmCountResult mid_count;
-  if (!counted_sturm(midpoint, mid_count)) {
-    failure = "Sturm count between modes " + std::to_string(k) + " and " + std::to_string(k + 1) +
-              " failed: " + mid_count.message;
-    return Verdict::Contradiction;
-  }
-  log("Sturm count at ", frequency_hz(midpoint), " Hz (between modes ", k, " and ", k + 1,
-      "): ", mid_count.negative_pivots);
-  certified_shift = midpoint;
-  certified_count = mid_count.negative_pivots;
-  accepted_count = k;
-  certified_gap_below = k;
-  if (mid_count.negative_pivots == k) {
-    if (k < k_max) {
-      notes += " The mode count " + std::to_string(k_max - plan.count_low) +
-               " splits a repeated eigenvalue: " + std::to_string(k - plan.count_low) +
-               " modes reported.";
-    }
-    return Verdict::Certified;
-  }
-  std::ostringstream message;
-  message << "Sturm mismatch: " << k << " modes found below " << frequency_hz(midpoint)
-          << " Hz, Sturm count " << mid_count.negative_pivots << ".";
-  failure = message.str();
-  missing = mid_count.negative_pivots - k;
-  return mid_count.negative_pivots > k ? Verdict::Missing : Verdict::Contradiction;
+  // A cap (max_modes) inside a repeated eigenvalue backs off below it (kClusterRelativeGap),
+  // unless the cluster is the lowest one asked for (max_modes 3 on a free body: the six rigid
+  // modes), where nothing would be left; a count N, and such a cap, go above the cluster instead.
+  Index below_cluster = k_max;
+  while (below_cluster > plan.count_low && same_eigenvalue(pairs, below_cluster, sigma))
+    --below_cluster;
+  if (same_eigenvalue(pairs, k_max, sigma) &&
+      (!plan.cap_is_max_modes || below_cluster == plan.count_low))
+    return certify_above_cluster(*this, pairs, sigma);
+  return certify_in_gap(*this, pairs, below_cluster);
 }
 
 void record_certificate(ModalResult& result, const BandPlan& plan, const Certifier& certifier,

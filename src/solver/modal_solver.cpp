@@ -158,8 +158,6 @@ void refine_lowest_pairs(const Inverse& inverse, const SparseMatrix& K, const Sp
   pairs.omega2.head(m) = values;
 }
 
-/// Drops the `count` lowest pairs (those below the band's lower end) from a finished result.
-
 }  // namespace
 
 ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
@@ -173,94 +171,235 @@ ModalResult solve_modal_band(const SparseMatrix& K, const SparseMatrix& M,
   return solve_modal(K, M, request, options);
 }
 
-ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const ModalRequest& asked,
-                        const ModalOptions& options) {
-  CARBODY_REQUIRE(K.rows() == K.cols() && M.rows() == M.cols() && K.rows() == M.rows(),
-                  "solve_modal: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
-                                     << "x" << M.cols() << ") must be square and of the same size");
-  const ModalRequest request = checked_request(asked, options);
+namespace {
 
-  const ProgressLog log(options.verbose);
-  const Index n = K.rows();
-
-  ModalResult result;
-  result.request = request;
-  result.modes.resize(n, 0);
+/// `result` with no modes, the status and message given (and the residual fields of none).
+ModalResult finish_empty(const SparseMatrix& K, const SparseMatrix& M, ModalResult& result,
+                         ModalStatus status, const std::string& message) {
+  result.status = status;
+  result.message = message;
   result.omega2.resize(0);
-  auto finish_empty = [&](ModalStatus status, const std::string& message) {
-    result.status = status;
-    result.message = message;
-    result.omega2.resize(0);
-    result.modes.resize(n, 0);
-    compute_modal_residuals(K, M, result);
-    return result;
-  };
+  result.modes.resize(K.rows(), 0);
+  compute_modal_residuals(K, M, result);
+  return result;
+}
 
-  BandPlan plan = initial_plan(request);
-  result.sturm_shift_omega2 = plan.omega2_high;
+/// Why M cannot be the Lanczos inner product (a non-positive diagonal entry), or empty.
+std::string mass_diagonal_problem(const SparseMatrix& M) {
+  double diagonal = 0.0;
+  const Index bad = first_non_positive_mass_diagonal(M, diagonal);
+  if (bad < 0) return {};
+  std::ostringstream message;
+  message << "M is not positive definite: M(" << bad << "," << bad << ") = " << diagonal
+          << " at equation " << bad
+          << " (a lumped mass without rotary inertia, or a DOF carrying no mass: choose a "
+             "rotary-inertia policy or remove the DOF)";
+  return message.str();
+}
 
-  if (n == 0) {
-    result.sturm_count = 0;
-    return finish_empty(ModalStatus::Converged, "empty problem (no free DOF)");
+/// The state the attempts of a single-shift solve (steps 2–5 above) share.
+struct SingleShift {
+  const SparseMatrix& K;
+  const SparseMatrix& M;
+  const ModalOptions& options;
+  const ProgressLog& log;
+  const BandPlan& plan;
+  ModalResult& result;
+  CholmodShiftInvert& inverse;
+  double sigma;
+  bool used_dense = false;
+  bool block_failed = false;      ///< a block Krylov–Schur run failed: retries use Spectra
+  bool spectra_fallback = false;  ///< Spectra ran although a block size was asked for
+  bool last_run_converged = true;
+  bool saw_non_finite = false;
+};
+
+/// The dense eigensolve of the whole pencil, its wanted pairs refined and measured on the factor
+/// of K − σM. False with the reason in `error` when the pencil or the factor fails.
+bool dense_attempt(SingleShift& s, EigenPairs& accepted, std::string& error) {
+  const Index n = s.K.rows();
+  s.log("dense generalized eigensolve (n=", n, "): the Lanczos subspace would be the whole space");
+  s.result.n_requested = static_cast<int>(s.plan.wanted);
+  const auto start = Clock::now();
+  EigenPairs dense;
+  if (!solve_dense(s.K, s.M, s.sigma, dense, error)) {
+    s.result.timings.factorize += seconds_since(start);
+    return false;
   }
+  s.result.timings.lanczos += seconds_since(start);
+  accepted = std::move(dense);
+  s.used_dense = true;
+  // The same acceptance measure as the Krylov paths, with a factor of K − σM; the wanted
+  // pairs are refined on it first (dense eigenvalues are accurate relative to the largest).
+  try {
+    s.inverse.set_shift(s.sigma);
+    // The modes the certificate needs (those up to the band top, or the wanted ones) and a
+    // margin, at most half the space: the higher dense pairs are accurate relative to
+    // themselves already.
+    const Index needed = std::min(s.plan.wanted, first_above(accepted, s.plan.omega2_high) + 1);
+    refine_lowest_pairs(s.inverse, s.K, s.M, std::min<Index>(n / 2, needed + 8), accepted);
+    accepted.residual =
+        shift_invert_residuals_with(s.inverse, s.M, s.sigma, accepted.omega2, accepted.modes);
+  } catch (const NumericalError& failure) {
+    error = failure.what();
+    return false;
+  }
+  return true;
+}
 
-  {
-    double diagonal = 0.0;
-    const Index bad = first_non_positive_mass_diagonal(M, diagonal);
-    if (bad >= 0) {
-      std::ostringstream message;
-      message << "M is not positive definite: M(" << bad << "," << bad << ") = " << diagonal
-              << " at equation " << bad
-              << " (a lumped mass without rotary inertia, or a DOF carrying no mass: choose a "
-                 "rotary-inertia policy or remove the DOF)";
-      return finish_empty(ModalStatus::FactorizationFailed, message.str());
+/// The factor of K − σM for the first Krylov attempt. False with the reason in `error`.
+bool factorize_at_shift(SingleShift& s, std::string& error) {
+  s.log("factorising K - sigma M (n=", s.K.rows(), ", nnz=", s.K.nonZeros(), " + ", s.M.nonZeros(),
+        " lower), sigma=", s.sigma, " rad^2/s^2");
+  const auto factor_start = Clock::now();
+  try {
+    s.inverse.set_shift(s.sigma);
+  } catch (const NumericalError& failure) {
+    s.result.timings.factorize += seconds_since(factor_start);
+    s.log("factorisation failed: ", failure.what());
+    error = failure.what();
+    return false;
+  }
+  s.result.timings.factorize += seconds_since(factor_start);
+  release_free_heap();  // the analysis' freed workspaces (METIS), see process_memory.hpp
+  s.log("factorised in ", s.result.timings.factorize, " s (", s.inverse.factor_entries(),
+        " entries in L, factor ", s.inverse.factor_gb(), " GB), RSS ", current_rss_gb(),
+        " GB, peak ", peak_rss_gb(), " GB");
+  return true;
+}
+
+/// One Krylov run on the factor with the `locked` modes deflated: block Krylov–Schur when its
+/// basis fits (`use_block`), else Spectra. On the first attempt of an N-lowest request the first
+/// block cycle at the trial shift may refine σ and refactorise. False with the reason in `error`
+/// when that factorisation fails.
+bool krylov_run(SingleShift& s, const EigenPairs& locked, Index nev, Index ncv, Index need,
+                bool whole_space, int attempt, bool shift_from_band, LanczosRun& run,
+                bool& use_block, std::string& error) {
+  const Index n = s.K.rows();
+  const ModalOptions& options = s.options;
+  const ProgressLog& log = s.log;
+  const Index n_locked = locked.size();
+  const unsigned seed = 20240u + static_cast<unsigned>(attempt);
+  // The block basis must leave most of the space outside it: on small problems (a basis of
+  // more than half the DOFs) the block iteration runs into rank-deficient blocks while
+  // Spectra's smaller single-vector basis is exact to roundoff.
+  const bool block_fits =
+      options.krylov == KrylovMethod::BlockKrylovSchur &&
+      2 * (block_basis_columns(nev, options.block_size, n, options.max_basis_gb) +
+           options.block_size + n_locked) <=
+          n;
+  use_block = block_fits && !whole_space && !s.block_failed;
+  // The `need` lowest modes must converge; the margin modes above them need not (see
+  // BlockKrylovSchurOptions::required): the certificate checks the count in the band.
+  if (use_block && attempt == 1 && !shift_from_band) {
+    // The N lowest: the first cycle at the trial shift decides whether to refactorise.
+    double refined = s.sigma;
+    run = run_block(s.inverse, s.M, locked.modes, nev, need, s.sigma, seed, options, log,
+                    [&](const Eigen::VectorXd& omega2) {
+                      refined =
+                          shift_for_lowest(s.sigma, omega2, s.plan.wanted, options.shift_fraction);
+                      if (refined != s.sigma) {
+                        log("first cycle: the ", s.plan.wanted, " lowest modes up to about ",
+                            frequency_hz(omega2[s.plan.wanted - 1]), " Hz, the trial shift is off");
+                      }
+                      return refined != s.sigma;
+                    });
+    if (run.stopped) {
+      s.result.timings.lanczos += run.lanczos_seconds;
+      s.result.n_estimate_operator_applications = static_cast<int>(s.inverse.n_solves());
+      log("shift refined from ", s.sigma, " to ", refined, " rad^2/s^2");
+      s.inverse.release();
+      const auto refactor_start = Clock::now();
+      try {
+        s.inverse.set_shift(refined);
+      } catch (const NumericalError& failure) {
+        s.result.timings.factorize += seconds_since(refactor_start);
+        error = failure.what();
+        return false;
+      }
+      s.result.timings.factorize += seconds_since(refactor_start);
+      s.sigma = refined;
+      s.result.shift_omega2 = s.sigma;
+      run = run_block(s.inverse, s.M, locked.modes, nev, need, s.sigma, seed, options, log);
     }
+  } else if (use_block) {
+    run = run_block(s.inverse, s.M, locked.modes, nev, need, s.sigma, seed, options, log);
+  }
+  if (!use_block || run.no_room) {
+    if (options.krylov == KrylovMethod::BlockKrylovSchur) s.spectra_fallback = true;
+    // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).
+    DeflatedShiftInvert<CholmodShiftInvert> deflated(s.inverse, s.M, locked.modes, s.sigma);
+    Eigen::VectorXd start = start_vector(n, seed);
+    deflated.project(start.data());
+    run = run_lanczos(deflated, s.M, nev, ncv, s.sigma, start, options, log);
+  }
+  return true;
+}
+
+/// Drops the pairs far above the band before their verification (each costs a share of a block
+/// solve there): the lowest `margin` above ω²max stay, for a cluster at fmax and as deflation for
+/// a retry.
+void drop_far_above_band(const BandPlan& plan, Index margin, EigenPairs& pairs) {
+  const Index in_band = first_above(pairs, plan.omega2_high);
+  const Index keep = std::min(pairs.size(), in_band + margin);
+  pairs.omega2.conservativeResize(keep);
+  pairs.modes.conservativeResize(pairs.modes.rows(), keep);
+}
+
+/// Step 5: the certified pairs normalised, their residuals, the slice record and the status.
+ModalResult finish_single_shift(SingleShift& s, EigenPairs& accepted, const Certifier& certifier,
+                                Verdict verdict, const std::string& notes) {
+  ModalResult& result = s.result;
+  const Index n = s.K.rows();
+  const Index kept = std::min(certifier.accepted_count, accepted.size());
+  result.omega2 = accepted.omega2.head(kept);
+  set_shift_invert_residuals(result, accepted, kept);
+  accepted.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
+  result.modes = std::move(accepted.modes);
+  mass_normalise(s.M, result.modes);
+  compute_modal_residuals(s.K, s.M, result);
+  if (!s.used_dense) {
+    ModalSlice slice;  // the whole band as one slice of the CHOLMOD factor at σ
+    slice.shift_omega2 = s.sigma;
+    slice.lower_omega2 = s.sigma;
+    slice.upper_omega2 = certifier.certified_shift;
+    slice.sturm_upper = certifier.certified_count;
+    slice.n_modes = static_cast<int>(kept);
+    slice.factorization = "cholmod_llt";
+    slice.n_runs = result.n_attempts;
+    slice.n_requested = result.n_requested;
+    slice.n_solves = s.inverse.n_solves();
+    slice.factorize_seconds = result.timings.factorize;
+    slice.lanczos_seconds = result.timings.lanczos;
+    result.slices.push_back(slice);
   }
 
-  log("modal solve: ", describe(request), " (", request.source.where, "); n=", n,
-      ", nnz(K)=", K.nonZeros(), ", nnz(M)=", M.nonZeros(), " (lower), RSS ", current_rss_gb(),
-      " GB");
-  const CountFunction counted_sturm =
-      timed_count([&](double shift) { return sturm_count(K, M, shift); }, result.timings.sturm);
-  std::string notes;
-  const NoteFunction null_pivot_note = null_pivot_noter(notes);
+  std::ostringstream message;
+  describe_outcome(message, result, s.plan, certifier, verdict, kept, n, s.last_run_converged);
+  if (verdict != Verdict::Certified && s.saw_non_finite)
+    message << " Non-finite Ritz values: M may not be positive definite.";
+  drop_below_band(result, s.plan.count_low);
+  return finish_result(std::move(result), message, notes, s.log);
+}
 
-  // --- 1. Counts the request needs before the solve (band_plan.hpp).
-  if (const auto early = count_before_solve(request, n, options, counted_sturm, null_pivot_note,
-                                            log, plan, result, notes))
-    return finish_empty(early->status, early->message);
-  const bool shift_from_band = plan.band_counted && !plan.gap;
-  double sigma = initial_shift(request, plan, options);
-  result.shift_omega2 = sigma;
-
-  {
-    // Spectrum slicing for many modes, when the slices leave room in the space (n ≫ ncv).
-    const Index slice_size = slice_size_of(options);
-    const Index slice_ncv = 2 * (slice_size + std::max(slice_size / 4, Index{8})) + 1;
-    if (options.allow_slicing &&
-        static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size &&
-        n > 4 * slice_ncv + plan.wanted && n > options.dense_max_equations) {
-      ModalResult sliced = solve_sliced(K, M, options, log, plan, notes, result);
-      drop_below_band(sliced, plan.count_low);
-      return sliced;
-    }
-  }
-
-  // --- 2./3./4. Eigensolve, certificate, retries ------------------------------------------------
+/// Steps 2–5 on one shift σ: Krylov runs on the factor of K − σM (or the dense solve on a tiny
+/// problem), each certified; missing modes are retried with the found ones locked and deflated.
+ModalResult solve_single_shift(const SparseMatrix& K, const SparseMatrix& M,
+                               const ModalRequest& request, const ModalOptions& options,
+                               const ProgressLog& log, const BandPlan& plan,
+                               const CountFunction& counted_sturm,
+                               const NoteFunction& null_pivot_note, std::string& notes,
+                               double sigma, bool shift_from_band, ModalResult& result) {
+  const Index n = K.rows();
   CholmodShiftInvert inverse(K, M);
+  SingleShift s{K, M, options, log, plan, result, inverse, sigma};
   EigenPairs locked;
   locked.modes.resize(n, 0);
   EigenPairs accepted;  // certified pairs (sorted)
   Verdict verdict = Verdict::Missing;
-  bool last_run_converged = true;
-  bool saw_non_finite = false;
   Certifier certifier(plan, request.f_high_hz.has_value(), n, counted_sturm, null_pivot_note, log,
                       notes);
-  auto certify = [&](const EigenPairs& pairs) { return certifier.apply(pairs, sigma); };
-
-  bool used_dense = false;
-  bool block_failed = false;      // a block Krylov–Schur run failed: retries use Spectra
-  bool spectra_fallback = false;  // Spectra ran although a block size was asked for
+  std::string error;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     result.n_attempts = attempt;
     const Index n_locked = locked.size();
@@ -274,35 +413,10 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     const bool whole_space = ncv >= available || nev >= available - 1;
 
     if ((whole_space && n <= kDenseMaxDofs) || n <= options.dense_max_equations) {
-      log("dense generalized eigensolve (n=", n,
-          "): the Lanczos subspace would be the whole space");
-      result.n_requested = static_cast<int>(plan.wanted);
-      const auto start = Clock::now();
-      EigenPairs dense;
-      std::string error;
-      if (!solve_dense(K, M, sigma, dense, error)) {
-        result.timings.factorize += seconds_since(start);
-        return finish_empty(ModalStatus::FactorizationFailed, error);
-      }
-      result.timings.lanczos += seconds_since(start);
-      accepted = std::move(dense);
-      used_dense = true;
-      // The same acceptance measure as the Krylov paths, with a factor of K − σM; the wanted
-      // pairs are refined on it first (dense eigenvalues are accurate relative to the largest).
-      try {
-        inverse.set_shift(sigma);
-        // The modes the certificate needs (those up to the band top, or the wanted ones) and a
-        // margin, at most half the space: the higher dense pairs are accurate relative to
-        // themselves already.
-        const Index needed = std::min(plan.wanted, first_above(accepted, plan.omega2_high) + 1);
-        refine_lowest_pairs(inverse, K, M, std::min<Index>(n / 2, needed + 8), accepted);
-        accepted.residual =
-            shift_invert_residuals_with(inverse, M, sigma, accepted.omega2, accepted.modes);
-      } catch (const NumericalError& error) {
-        return finish_empty(ModalStatus::FactorizationFailed, error.what());
-      }
-      last_run_converged = true;
-      verdict = certify(accepted);
+      if (!dense_attempt(s, accepted, error))
+        return finish_empty(K, M, result, ModalStatus::FactorizationFailed, error);
+      s.last_run_converged = true;
+      verdict = certifier.apply(accepted, s.sigma);
       break;  // exact up to roundoff: a retry cannot change the outcome
     }
     if (whole_space) {
@@ -318,112 +432,39 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     }
     ncv = std::min(ncv, n);
     result.n_requested = static_cast<int>(nev);
-
-    if (attempt == 1) {
-      log("factorising K - sigma M (n=", n, ", nnz=", K.nonZeros(), " + ", M.nonZeros(),
-          " lower), sigma=", sigma, " rad^2/s^2");
-      const auto factor_start = Clock::now();
-      try {
-        inverse.set_shift(sigma);
-      } catch (const NumericalError& error) {
-        result.timings.factorize += seconds_since(factor_start);
-        log("factorisation failed: ", error.what());
-        return finish_empty(ModalStatus::FactorizationFailed, error.what());
-      }
-      result.timings.factorize += seconds_since(factor_start);
-      release_free_heap();  // the analysis' freed workspaces (METIS), see process_memory.hpp
-      log("factorised in ", result.timings.factorize, " s (", inverse.factor_entries(),
-          " entries in L, factor ", inverse.factor_gb(), " GB), RSS ", current_rss_gb(),
-          " GB, peak ", peak_rss_gb(), " GB");
-    }
+    if (attempt == 1 && !factorize_at_shift(s, error))
+      return finish_empty(K, M, result, ModalStatus::FactorizationFailed, error);
     log("attempt ", attempt, " of ", options.max_attempts, ", ", n_locked, " locked mode(s)");
-    const unsigned seed = 20240u + static_cast<unsigned>(attempt);
 
     LanczosRun run;
-    // The block basis must leave most of the space outside it: on small problems (a basis of
-    // more than half the DOFs) the block iteration runs into rank-deficient blocks while
-    // Spectra's smaller single-vector basis is exact to roundoff.
-    const bool block_fits =
-        options.krylov == KrylovMethod::BlockKrylovSchur &&
-        2 * (block_basis_columns(nev, options.block_size, n, options.max_basis_gb) +
-             options.block_size + n_locked) <=
-            n;
-    const bool use_block = block_fits && !whole_space && !block_failed;
-    // The `need` lowest modes must converge; the margin modes above them need not (see
-    // BlockKrylovSchurOptions::required): the certificate checks the count in the band.
-    if (use_block && attempt == 1 && !shift_from_band) {
-      // The N lowest: the first cycle at the trial shift decides whether to refactorise.
-      double refined = sigma;
-      run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log,
-                      [&](const Eigen::VectorXd& omega2) {
-                        refined =
-                            shift_for_lowest(sigma, omega2, plan.wanted, options.shift_fraction);
-                        if (refined != sigma) {
-                          log("first cycle: the ", plan.wanted, " lowest modes up to about ",
-                              frequency_hz(omega2[plan.wanted - 1]), " Hz, the trial shift is off");
-                        }
-                        return refined != sigma;
-                      });
-      if (run.stopped) {
-        result.timings.lanczos += run.lanczos_seconds;
-        result.n_estimate_operator_applications = static_cast<int>(inverse.n_solves());
-        log("shift refined from ", sigma, " to ", refined, " rad^2/s^2");
-        inverse.release();
-        const auto refactor_start = Clock::now();
-        try {
-          inverse.set_shift(refined);
-        } catch (const NumericalError& error) {
-          result.timings.factorize += seconds_since(refactor_start);
-          return finish_empty(ModalStatus::FactorizationFailed, error.what());
-        }
-        result.timings.factorize += seconds_since(refactor_start);
-        sigma = refined;
-        result.shift_omega2 = sigma;
-        run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
-      }
-    } else if (use_block) {
-      run = run_block(inverse, M, locked.modes, nev, need, sigma, seed, options, log);
-    }
-    if (!use_block || run.no_room) {
-      if (options.krylov == KrylovMethod::BlockKrylovSchur) spectra_fallback = true;
-      // Spectra on the factor already computed (the deflated operator's set_shift only checks σ).
-      DeflatedShiftInvert<CholmodShiftInvert> deflated(inverse, M, locked.modes, sigma);
-      Eigen::VectorXd start = start_vector(n, seed);
-      deflated.project(start.data());
-      run = run_lanczos(deflated, M, nev, ncv, sigma, start, options, log);
-    }
+    bool use_block = false;
+    if (!krylov_run(s, locked, nev, ncv, need, whole_space, attempt, shift_from_band, run,
+                    use_block, error))
+      return finish_empty(K, M, result, ModalStatus::FactorizationFailed, error);
     result.timings.lanczos += run.lanczos_seconds;
-    last_run_converged = run.all_converged && run.error.empty();
-    saw_non_finite = saw_non_finite || run.non_finite;
+    s.last_run_converged = run.all_converged && run.error.empty();
+    s.saw_non_finite = s.saw_non_finite || run.non_finite;
     log("Lanczos: ", run.pairs.size(), " of ", nev, " converged in ", run.lanczos_seconds, " s (",
         run.n_restarts, " restarts, ", inverse.n_solves(), " solves so far)",
         run.error.empty() ? "" : " - " + run.error);
 
     Index n_rejected = 0;
-    if (!plan.gap) {
-      // Pairs far above the band are dropped before the verification (each costs a share of a
-      // block solve there): the lowest `margin` above ω²max stay, for a cluster at fmax and as
-      // deflation for a retry.
-      const Index in_band = first_above(run.pairs, plan.omega2_high);
-      const Index keep = std::min(run.pairs.size(), in_band + margin);
-      run.pairs.omega2.conservativeResize(keep);
-      run.pairs.modes.conservativeResize(n, keep);
-    }
-    EigenPairs fresh = verified_pairs(inverse, sigma, M, locked, std::move(run.pairs), n_rejected,
+    if (!plan.gap) drop_far_above_band(plan, margin, run.pairs);
+    EigenPairs fresh = verified_pairs(inverse, s.sigma, M, locked, std::move(run.pairs), n_rejected,
                                       result.timings.verification);
     // A block run that did not converge or returned pairs failing the check: the retries use
     // Spectra's single-vector Lanczos instead (seen with a nearly massless structure, M almost
     // singular, where the block basis loses M-orthogonality).
-    if (use_block && !run.no_room && (!run.all_converged || n_rejected > 0)) block_failed = true;
+    if (use_block && !run.no_room && (!run.all_converged || n_rejected > 0)) s.block_failed = true;
     if (n_rejected > 0) {
       log("rejected ", n_rejected,
           " Ritz pair(s): duplicate of a locked mode or shift-invert "
           "residual > ",
           kShiftInvertResidualLimit);
-      last_run_converged = false;
+      s.last_run_converged = false;
     }
     EigenPairs candidates = merge_sorted(locked, std::move(fresh), n);
-    verdict = certify(candidates);
+    verdict = certifier.apply(candidates, s.sigma);
     accepted = std::move(candidates);
     if (verdict != Verdict::Missing) break;
     // Lock everything that converged: deflating converged pairs above the band is harmless and
@@ -431,42 +472,73 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
     locked = accepted;
   }
   result.n_operator_applications = static_cast<int>(inverse.n_solves());
-  result.eigensolver = used_dense ? "dense" : eigensolver_name(options);
-  if (!used_dense && spectra_fallback) result.eigensolver += " (Spectra Lanczos fallback)";
+  result.eigensolver = s.used_dense ? "dense" : eigensolver_name(options);
+  if (!s.used_dense && s.spectra_fallback) result.eigensolver += " (Spectra Lanczos fallback)";
   record_certificate(result, plan, certifier, verdict);
   inverse.release();  // the factor is the largest object: freed before the checks below
   locked = EigenPairs{};
+  return finish_single_shift(s, accepted, certifier, verdict, notes);
+}
 
-  // --- 5. Normalise, residuals, status ----------------------------------------------------------
-  const Index kept = std::min(certifier.accepted_count, accepted.size());
-  result.omega2 = accepted.omega2.head(kept);
-  set_shift_invert_residuals(result, accepted, kept);
-  accepted.modes.conservativeResize(n, kept);  // in place (column-major), no n × N copy
-  result.modes = std::move(accepted.modes);
-  mass_normalise(M, result.modes);
-  compute_modal_residuals(K, M, result);
-  if (!used_dense) {
-    ModalSlice slice;  // the whole band as one slice of the CHOLMOD factor at σ
-    slice.shift_omega2 = sigma;
-    slice.lower_omega2 = sigma;
-    slice.upper_omega2 = certifier.certified_shift;
-    slice.sturm_upper = certifier.certified_count;
-    slice.n_modes = static_cast<int>(kept);
-    slice.factorization = "cholmod_llt";
-    slice.n_runs = result.n_attempts;
-    slice.n_requested = result.n_requested;
-    slice.n_solves = inverse.n_solves();
-    slice.factorize_seconds = result.timings.factorize;
-    slice.lanczos_seconds = result.timings.lanczos;
-    result.slices.push_back(slice);
+}  // namespace
+
+ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const ModalRequest& asked,
+                        const ModalOptions& options) {
+  CARBODY_REQUIRE(K.rows() == K.cols() && M.rows() == M.cols() && K.rows() == M.rows(),
+                  "solve_modal: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
+                                     << "x" << M.cols() << ") must be square and of the same size");
+  const ModalRequest request = checked_request(asked, options);
+
+  const ProgressLog log(options.verbose);
+  const Index n = K.rows();
+
+  ModalResult result;
+  result.request = request;
+  result.modes.resize(n, 0);
+  result.omega2.resize(0);
+
+  BandPlan plan = initial_plan(request);
+  result.sturm_shift_omega2 = plan.omega2_high;
+
+  if (n == 0) {
+    result.sturm_count = 0;
+    return finish_empty(K, M, result, ModalStatus::Converged, "empty problem (no free DOF)");
   }
+  const std::string mass_problem = mass_diagonal_problem(M);
+  if (!mass_problem.empty())
+    return finish_empty(K, M, result, ModalStatus::FactorizationFailed, mass_problem);
 
-  std::ostringstream message;
-  describe_outcome(message, result, plan, certifier, verdict, kept, n, last_run_converged);
-  if (verdict != Verdict::Certified && saw_non_finite)
-    message << " Non-finite Ritz values: M may not be positive definite.";
-  drop_below_band(result, plan.count_low);
-  return finish_result(std::move(result), message, notes, log);
+  log("modal solve: ", describe(request), " (", request.source.where, "); n=", n,
+      ", nnz(K)=", K.nonZeros(), ", nnz(M)=", M.nonZeros(), " (lower), RSS ", current_rss_gb(),
+      " GB");
+  const CountFunction counted_sturm =
+      timed_count([&](double shift) { return sturm_count(K, M, shift); }, result.timings.sturm);
+  std::string notes;
+  const NoteFunction null_pivot_note = null_pivot_noter(notes);
+
+  // 1. Counts the request needs before the solve (band_plan.hpp).
+  if (const auto early = count_before_solve(request, n, options, counted_sturm, null_pivot_note,
+                                            log, plan, result, notes))
+    return finish_empty(K, M, result, early->status, early->message);
+  const bool shift_from_band = plan.band_counted && !plan.gap;
+  const double sigma = initial_shift(request, plan, options);
+  result.shift_omega2 = sigma;
+
+  {
+    // Spectrum slicing for many modes, when the slices leave room in the space (n ≫ ncv).
+    const Index slice_size = slice_size_of(options);
+    const Index slice_ncv = 2 * (slice_size + std::max(slice_size / 4, Index{8})) + 1;
+    if (options.allow_slicing &&
+        static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size &&
+        n > 4 * slice_ncv + plan.wanted && n > options.dense_max_equations) {
+      ModalResult sliced = solve_sliced(K, M, options, log, plan, notes, result);
+      drop_below_band(sliced, plan.count_low);
+      return sliced;
+    }
+  }
+  // 2.–5. Eigensolve, certificate, retries, the result.
+  return solve_single_shift(K, M, request, options, log, plan, counted_sturm, null_pivot_note,
+                            notes, sigma, shift_from_band, result);
 }
 
 void compute_modal_residuals(const SparseMatrix& K, const SparseMatrix& M, ModalResult& result) {

@@ -231,6 +231,214 @@ SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double
   return result;
 }
 
+namespace {
+
+/// Many modes in a counted band (the serial solver's slicing rule): SLEPc's spectrum slicing
+/// (EPSSetInterval: Krylov–Schur slice by slice, each slice's shift factorised by MUMPS, whose
+/// inertia bounds the slice), once; the certificate is the band's as for one shift.
+bool slice_with_slepc(const ModalOptions& options, const BandPlan& plan, bool shift_from_band) {
+  return options.allow_slicing && shift_from_band &&
+         static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size_of(options);
+}
+
+/// `result` with no modes, the status and message given.
+ModalResult without_modes(ModalResult& result, ModalStatus status, const std::string& message) {
+  const Index n = result.modes.rows();
+  result.status = status;
+  result.message = message;
+  result.omega2.resize(0);
+  result.modes.resize(n, 0);
+  return result;
+}
+
+/// One EPSSolve with the `locked` pairs deflated, `nev` wanted in a basis of `ncv` (unless
+/// `sliced`: spectrum slicing has its own dimensions), to `tolerance`; `n_solves` becomes the
+/// operator applications of the KSP so far. Throws NumericalError for a failing call.
+ComputedPairs run_eps(EPS eps, KSP ksp, Vec like, ComputedPairs& locked, bool sliced, Index nev,
+                      Index ncv, double tolerance, int max_iterations, long& n_solves) {
+  const Index n_locked = locked.values.size();
+  if (n_locked > 0)
+    check_petsc(EPSSetDeflationSpace(eps, static_cast<PetscInt>(n_locked), locked.vectors.v.data()),
+                "EPSSetDeflationSpace");
+  if (!sliced) check_petsc(EPSSetDimensions(eps, nev, ncv, PETSC_DEFAULT), "EPSSetDimensions");
+  check_petsc(EPSSetTolerances(eps, tolerance, max_iterations), "EPSSetTolerances");
+  check_petsc(EPSSolve(eps), "EPSSolve");
+  ComputedPairs computed = converged_pairs(eps, like);
+  PetscInt solves = 0;
+  check_petsc(KSPGetTotalIterations(ksp, &solves), "KSPGetTotalIterations");
+  n_solves = solves;
+  return computed;
+}
+
+/// The shift for the N lowest from an estimate run's `pairs` (shift_for_lowest): when it moves,
+/// `sigma` becomes it and the EPS's target; true then.
+bool refine_target(EPS eps, const EigenPairs& pairs, const BandPlan& plan,
+                   const ModalOptions& options, const ProgressLog& log, double& sigma) {
+  const double refined = shift_for_lowest(sigma, pairs.omega2, plan.wanted, options.shift_fraction);
+  if (refined == sigma) return false;
+  log("shift refined from the estimate: sigma ", sigma, " -> ", refined);
+  sigma = refined;
+  check_petsc(EPSSetTarget(eps, sigma), "EPSSetTarget");
+  return true;
+}
+
+/// Testing hook (ModalOptions::withhold_mode_for_testing): drops pair `withheld` of `found`.
+void withhold_for_testing(int withheld, ComputedPairs& found) {
+  if (withheld < 0 || withheld >= static_cast<int>(found.values.size())) return;
+  VecDestroy(&found.vectors.v[static_cast<std::size_t>(withheld)]);
+  found.vectors.v.erase(found.vectors.v.begin() + withheld);
+  Eigen::VectorXd values(found.values.size() - 1);
+  values << found.values.omega2.head(withheld), found.values.omega2.tail(values.size() - withheld);
+  found.values.omega2 = values;
+}
+
+/// The whole band as one slice of the factor at σ.
+ModalSlice band_slice(const ModalResult& result, double sigma, const Certifier& certifier,
+                      Index kept, long n_solves) {
+  ModalSlice slice;
+  slice.shift_omega2 = sigma;
+  slice.lower_omega2 = sigma;
+  slice.upper_omega2 = certifier.certified_shift;
+  slice.sturm_upper = certifier.certified_count;
+  slice.n_modes = static_cast<int>(kept);
+  slice.factorization = "mumps_distributed";
+  slice.n_runs = result.n_attempts;
+  slice.n_requested = result.n_requested;
+  slice.n_solves = n_solves;
+  slice.lanczos_seconds = result.timings.lanczos;
+  return slice;
+}
+
+/// Creates `eps`: Krylov–Schur with shift-invert on a MUMPS Cholesky factor (its KSP in `ksp`): the
+/// target σ, or with `sliced` SLEPc's spectrum slicing of [interval_low, interval_high] in slices
+/// of `slice_size`. Throws NumericalError for a failing PETSc/SLEPc call.
+void configure_eps(EPS& eps, const DistributedPencil& pencil, bool sliced, double sigma,
+                   double interval_low, double interval_high, Index slice_size, KSP& ksp) {
+  check_petsc(EPSCreate(PETSC_COMM_WORLD, &eps), "EPSCreate");
+  check_petsc(EPSSetOperators(eps, pencil.K, pencil.M), "EPSSetOperators");
+  check_petsc(EPSSetProblemType(eps, EPS_GHEP), "EPSSetProblemType");
+  check_petsc(EPSSetType(eps, EPSKRYLOVSCHUR), "EPSSetType");
+  ST st = nullptr;
+  check_petsc(EPSGetST(eps, &st), "EPSGetST");
+  check_petsc(STSetType(st, STSINVERT), "STSetType");
+  check_petsc(STSetMatStructure(st, SAME_NONZERO_PATTERN), "STSetMatStructure");
+  check_petsc(STGetKSP(st, &ksp), "STGetKSP");
+  use_mumps_cholesky(ksp);
+  if (sliced) {
+    // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
+    check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
+                "PetscOptionsSetValue");
+    check_petsc(EPSSetWhichEigenpairs(eps, EPS_ALL), "EPSSetWhichEigenpairs");
+    check_petsc(EPSSetInterval(eps, interval_low, interval_high), "EPSSetInterval");
+    check_petsc(EPSKrylovSchurSetDimensions(eps, static_cast<PetscInt>(slice_size), PETSC_DEFAULT,
+                                            PETSC_DEFAULT),
+                "EPSKrylovSchurSetDimensions");
+  } else {
+    check_petsc(EPSSetTarget(eps, sigma), "EPSSetTarget");
+    check_petsc(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
+  }
+  check_petsc(EPSSetPurify(eps, PETSC_FALSE), "EPSSetPurify");
+  check_petsc(EPSSetFromOptions(eps), "EPSSetFromOptions");
+}
+
+/// max |ΦᵀMΦ − I| of the gathered `modes` against the distributed images M φ_j (`M_modes`).
+double orthogonality_error(const DistributedPencil& pencil, const Eigen::MatrixXd& modes,
+                           std::vector<Vec>& M_modes, Vec phi) {
+  const Index kept = modes.cols();
+  // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
+  // per column (VecMDot of the scattered mode against all M φ_j).
+  double gram_error = 0.0;
+  std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
+  for (Index i = 0; i < kept; ++i) {
+    scatter_local(modes.col(i), phi, pencil.original_equation);
+    if (kept > 0)
+      check_petsc(VecMDot(phi, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
+                  "VecMDot");
+    for (Index j = 0; j < kept; ++j) {
+      const double target = i == j ? 1.0 : 0.0;
+      gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));
+    }
+  }
+  return gram_error;
+}
+
+/// The `kept` lowest pairs of `found`, normalised, their residuals and M-orthogonality measured
+/// in parallel (timings.verification), gathered into result.modes (every rank). The residuals'
+/// operator: the eigensolver's factor at σ (`ksp`), or after slicing (whose factors are at the
+/// slices' interior shifts) a factor of its own at σ < 0. Throws NumericalError for a failing PETSc
+/// call.
+void verify_and_gather(const DistributedPencil& pencil, const ComputedPairs& found, Index kept,
+                       double sigma, bool sliced, KSP ksp, ModalResult& result) {
+  const auto verify_start = Clock::now();
+  result.modes.setZero(static_cast<Index>(pencil.original_equation.size()), kept);
+  result.relative_residual.resize(kept);
+  result.shift_invert_residual.resize(kept);
+  OwnedVec phi, K_phi, M_phi, work;
+  check_petsc(MatCreateVecs(pencil.K, &phi.get, &K_phi.get), "MatCreateVecs");
+  check_petsc(VecDuplicate(phi.get, &M_phi.get), "VecDuplicate");
+  check_petsc(VecDuplicate(phi.get, &work.get), "VecDuplicate");
+  result.omega2 = found.values.omega2.head(kept);
+  std::optional<ShiftedFactor> below_spectrum;
+  if (sliced) {
+    below_spectrum.emplace(pencil, sigma, false);
+    result.factor_per_rank = factor_per_rank(below_spectrum->ksp.get);
+  }
+  KSP residual_ksp = sliced ? below_spectrum->ksp.get : ksp;
+  OwnedVecs M_owned;
+  M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
+  std::vector<Vec>& M_modes = M_owned.v;
+  ModeGatherer gatherer(phi.get, pencil.original_equation);
+  const double shift_scale = std::abs(sigma);
+  for (Index j = 0; j < kept; ++j) {
+    const double value = result.omega2[j];
+    check_petsc(VecCopy(found.vectors.v[static_cast<std::size_t>(j)], phi.get), "VecCopy");
+    check_petsc(MatMult(pencil.M, phi.get, M_phi.get), "MatMult");
+    PetscScalar modal_mass = 0.0;
+    check_petsc(VecDot(phi.get, M_phi.get, &modal_mass), "VecDot");
+    if (PetscRealPart(modal_mass) > 0.0) {
+      const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
+      check_petsc(VecScale(phi.get, scale), "VecScale");
+      check_petsc(VecScale(M_phi.get, scale), "VecScale");
+    }
+    // ρ = ‖Cφ − θφ‖_M / (|θ|‖φ‖_M), C = (K − σM)⁻¹M, θ = 1/(ω² − σ), with the EPS's factor.
+    check_petsc(KSPSolve(residual_ksp, M_phi.get, work.get), "KSPSolve");
+    const double theta = 1.0 / (value - sigma);
+    check_petsc(VecAXPY(work.get, -theta, phi.get), "VecAXPY");
+    check_petsc(MatMult(pencil.M, work.get, K_phi.get),
+                "MatMult");  // K_phi as scratch: M(Cφ − θφ)
+    PetscScalar residual_mass = 0.0;
+    check_petsc(VecDot(work.get, K_phi.get, &residual_mass), "VecDot");
+    result.shift_invert_residual[j] =
+        std::sqrt(std::max(PetscRealPart(residual_mass), 0.0)) / std::abs(theta);
+    // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
+    check_petsc(MatMult(pencil.K, phi.get, K_phi.get), "MatMult");
+    PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
+    check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
+    check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
+    check_petsc(VecWAXPY(work.get, -value, M_phi.get, K_phi.get), "VecWAXPY");
+    check_petsc(VecNorm(work.get, NORM_2, &residual), "VecNorm");
+    const double scale =
+        std::max({static_cast<double>(k_norm), std::abs(value) * m_norm, shift_scale * m_norm});
+    result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
+    check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
+    check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
+    gatherer.gather(phi.get, result.modes.col(j));
+    // Sign rule of mass_normalise on the gathered mode (the same on every rank).
+    const bool flipped = [&] {
+      Eigen::VectorXd copy = result.modes.col(j);
+      orient_mode(result.modes.col(j));
+      return copy.dot(result.modes.col(j)) < 0.0;
+    }();
+    if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
+  }
+  result.max_orthogonality_error = orthogonality_error(pencil, result.modes, M_modes, phi.get);
+  result.max_residual = kept > 0 ? result.relative_residual.maxCoeff() : 0.0;
+  result.max_shift_invert_residual = kept > 0 ? result.shift_invert_residual.maxCoeff() : 0.0;
+  result.timings.verification += seconds_since(verify_start);
+}
+
+}  // namespace
+
 ModalResult solve_modal_distributed(const DistributedPencil& pencil, const ModalRequest& asked,
                                     const ModalOptions& options) {
   const ModalRequest request = checked_request(asked, options);
@@ -246,11 +454,7 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   result.request = request;
   result.modes.resize(n, 0);
   auto finish_empty = [&](ModalStatus status, const std::string& message) {
-    result.status = status;
-    result.message = message;
-    result.omega2.resize(0);
-    result.modes.resize(n, 0);
-    return result;
+    return without_modes(result, status, message);
   };
   BandPlan plan = initial_plan(request);
   result.sturm_shift_omega2 = plan.omega2_high;
@@ -267,42 +471,14 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   const bool shift_from_band = plan.band_counted && !plan.gap;
   double sigma = initial_shift(request, plan, options);
   result.shift_omega2 = sigma;
-  // Many modes in a counted band (the serial solver's slicing rule): SLEPc's spectrum slicing
-  // (EPSSetInterval: Krylov–Schur slice by slice, each slice's shift factorised by MUMPS, whose
-  // inertia bounds the slice), once; the certificate is the band's as for one shift.
   const Index slice_size = slice_size_of(options);
-  const bool sliced = options.allow_slicing && shift_from_band &&
-                      static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size;
+  const bool sliced = slice_with_slepc(options, plan, shift_from_band);
   const double interval_low = std::isfinite(plan.omega2_low) ? plan.omega2_low : sigma;
 
   OwnedEps eps;
   KSP ksp = nullptr;
   try {
-    check_petsc(EPSCreate(PETSC_COMM_WORLD, &eps.get), "EPSCreate");
-    check_petsc(EPSSetOperators(eps.get, pencil.K, pencil.M), "EPSSetOperators");
-    check_petsc(EPSSetProblemType(eps.get, EPS_GHEP), "EPSSetProblemType");
-    check_petsc(EPSSetType(eps.get, EPSKRYLOVSCHUR), "EPSSetType");
-    ST st = nullptr;
-    check_petsc(EPSGetST(eps.get, &st), "EPSGetST");
-    check_petsc(STSetType(st, STSINVERT), "STSetType");
-    check_petsc(STSetMatStructure(st, SAME_NONZERO_PATTERN), "STSetMatStructure");
-    check_petsc(STGetKSP(st, &ksp), "STGetKSP");
-    use_mumps_cholesky(ksp);
-    if (sliced) {
-      // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
-      check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
-                  "PetscOptionsSetValue");
-      check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_ALL), "EPSSetWhichEigenpairs");
-      check_petsc(EPSSetInterval(eps.get, interval_low, plan.omega2_high), "EPSSetInterval");
-      check_petsc(EPSKrylovSchurSetDimensions(eps.get, static_cast<PetscInt>(slice_size),
-                                              PETSC_DEFAULT, PETSC_DEFAULT),
-                  "EPSKrylovSchurSetDimensions");
-    } else {
-      check_petsc(EPSSetTarget(eps.get, sigma), "EPSSetTarget");
-      check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
-    }
-    check_petsc(EPSSetPurify(eps.get, PETSC_FALSE), "EPSSetPurify");
-    check_petsc(EPSSetFromOptions(eps.get), "EPSSetFromOptions");
+    configure_eps(eps.get, pencil, sliced, sigma, interval_low, plan.omega2_high, slice_size, ksp);
   } catch (const NumericalError& error) {
     return finish_empty(ModalStatus::FactorizationFailed, error.what());
   }
@@ -335,20 +511,9 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
     const auto start = Clock::now();
     ComputedPairs computed;
     try {
-      if (n_locked > 0)
-        check_petsc(
-            EPSSetDeflationSpace(eps.get, static_cast<PetscInt>(n_locked), locked.vectors.v.data()),
-            "EPSSetDeflationSpace");
-      if (!sliced)
-        check_petsc(EPSSetDimensions(eps.get, nev, ncv, PETSC_DEFAULT), "EPSSetDimensions");
-      check_petsc(EPSSetTolerances(eps.get, estimating ? kEstimateTolerance : options.tolerance,
-                                   options.max_iterations),
-                  "EPSSetTolerances");
-      check_petsc(EPSSolve(eps.get), "EPSSolve");
-      computed = converged_pairs(eps.get, like.get);
-      PetscInt solves = 0;
-      check_petsc(KSPGetTotalIterations(ksp, &solves), "KSPGetTotalIterations");
-      n_solves = solves;
+      computed = run_eps(eps.get, ksp, like.get, locked, sliced, nev, ncv,
+                         estimating ? kEstimateTolerance : options.tolerance,
+                         options.max_iterations, n_solves);
     } catch (const NumericalError& error) {
       result.timings.lanczos += seconds_since(start);
       return finish_empty(ModalStatus::FactorizationFailed, error.what());
@@ -359,28 +524,14 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
         " converged pairs, ", n_solves, " operator applications in all");
     if (estimating) {
       estimating = false;
-      const double refined =
-          shift_for_lowest(sigma, computed.values.omega2, plan.wanted, options.shift_fraction);
-      if (refined != sigma) {
-        log("shift refined from the estimate: sigma ", sigma, " -> ", refined);
-        sigma = refined;
+      if (refine_target(eps.get, computed.values, plan, options, log, sigma))
         result.shift_omega2 = sigma;
-        check_petsc(EPSSetTarget(eps.get, sigma), "EPSSetTarget");
-      }
       result.n_estimate_operator_applications = static_cast<int>(n_solves);
       --attempt;  // the estimate is not an attempt of the certificate
       continue;
     }
     found = merged(locked, computed);
-    const int withheld = options.withhold_mode_for_testing;
-    if (withheld >= 0 && withheld < static_cast<int>(found.values.size())) {
-      VecDestroy(&found.vectors.v[static_cast<std::size_t>(withheld)]);
-      found.vectors.v.erase(found.vectors.v.begin() + withheld);
-      Eigen::VectorXd values(found.values.size() - 1);
-      values << found.values.omega2.head(withheld),
-          found.values.omega2.tail(values.size() - withheld);
-      found.values.omega2 = values;
-    }
+    withhold_for_testing(options.withhold_mode_for_testing, found);
     verdict = certifier.apply(found.values, sigma);
     if (verdict != Verdict::Missing || sliced) break;  // slicing: SLEPc's own inertia bounds
     log("certificate: ", certifier.failure, " Retrying with the ", found.values.size(),
@@ -395,104 +546,12 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
 
   // Accepted pairs: normalised, checked and gathered in parallel.
   const Index kept = std::min(certifier.accepted_count, found.values.size());
-  const auto verify_start = Clock::now();
-  result.modes.setZero(n, kept);
-  result.relative_residual.resize(kept);
-  result.shift_invert_residual.resize(kept);
   try {
-    OwnedVec phi, K_phi, M_phi, work;
-    check_petsc(MatCreateVecs(pencil.K, &phi.get, &K_phi.get), "MatCreateVecs");
-    check_petsc(VecDuplicate(phi.get, &M_phi.get), "VecDuplicate");
-    check_petsc(VecDuplicate(phi.get, &work.get), "VecDuplicate");
-    result.omega2 = found.values.omega2.head(kept);
-    // The residuals' operator: the eigensolver's factor at σ, or after slicing (whose factors are
-    // at the slices' interior shifts) a factor of its own at σ < 0.
-    std::optional<ShiftedFactor> below_spectrum;
-    if (sliced) {
-      below_spectrum.emplace(pencil, sigma, false);
-      result.factor_per_rank = factor_per_rank(below_spectrum->ksp.get);
-    }
-    KSP residual_ksp = sliced ? below_spectrum->ksp.get : ksp;
-    OwnedVecs M_owned;
-    M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
-    std::vector<Vec>& M_modes = M_owned.v;
-    ModeGatherer gatherer(phi.get, pencil.original_equation);
-    const double shift_scale = std::abs(sigma);
-    for (Index j = 0; j < kept; ++j) {
-      const double value = result.omega2[j];
-      check_petsc(VecCopy(found.vectors.v[static_cast<std::size_t>(j)], phi.get), "VecCopy");
-      check_petsc(MatMult(pencil.M, phi.get, M_phi.get), "MatMult");
-      PetscScalar modal_mass = 0.0;
-      check_petsc(VecDot(phi.get, M_phi.get, &modal_mass), "VecDot");
-      if (PetscRealPart(modal_mass) > 0.0) {
-        const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
-        check_petsc(VecScale(phi.get, scale), "VecScale");
-        check_petsc(VecScale(M_phi.get, scale), "VecScale");
-      }
-      // ρ = ‖Cφ − θφ‖_M / (|θ|‖φ‖_M), C = (K − σM)⁻¹M, θ = 1/(ω² − σ), with the EPS's factor.
-      check_petsc(KSPSolve(residual_ksp, M_phi.get, work.get), "KSPSolve");
-      const double theta = 1.0 / (value - sigma);
-      check_petsc(VecAXPY(work.get, -theta, phi.get), "VecAXPY");
-      check_petsc(MatMult(pencil.M, work.get, K_phi.get),
-                  "MatMult");  // K_phi as scratch: M(Cφ − θφ)
-      PetscScalar residual_mass = 0.0;
-      check_petsc(VecDot(work.get, K_phi.get, &residual_mass), "VecDot");
-      result.shift_invert_residual[j] =
-          std::sqrt(std::max(PetscRealPart(residual_mass), 0.0)) / std::abs(theta);
-      // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
-      check_petsc(MatMult(pencil.K, phi.get, K_phi.get), "MatMult");
-      PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
-      check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
-      check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
-      check_petsc(VecWAXPY(work.get, -value, M_phi.get, K_phi.get), "VecWAXPY");
-      check_petsc(VecNorm(work.get, NORM_2, &residual), "VecNorm");
-      const double scale =
-          std::max({static_cast<double>(k_norm), std::abs(value) * m_norm, shift_scale * m_norm});
-      result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
-      check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
-      check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
-      gatherer.gather(phi.get, result.modes.col(j));
-      // Sign rule of mass_normalise on the gathered mode (the same on every rank).
-      const bool flipped = [&] {
-        Eigen::VectorXd copy = result.modes.col(j);
-        orient_mode(result.modes.col(j));
-        return copy.dot(result.modes.col(j)) < 0.0;
-      }();
-      if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
-    }
-    // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
-    // per column (VecMDot of the scattered mode against all M φ_j).
-    double gram_error = 0.0;
-    std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
-    for (Index i = 0; i < kept; ++i) {
-      scatter_local(result.modes.col(i), phi.get, pencil.original_equation);
-      if (kept > 0)
-        check_petsc(VecMDot(phi.get, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
-                    "VecMDot");
-      for (Index j = 0; j < kept; ++j) {
-        const double target = i == j ? 1.0 : 0.0;
-        gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));
-      }
-    }
-    result.max_orthogonality_error = gram_error;
+    verify_and_gather(pencil, found, kept, sigma, sliced, ksp, result);
   } catch (const NumericalError& error) {
     return finish_empty(ModalStatus::NotConverged, error.what());
   }
-  result.max_residual = kept > 0 ? result.relative_residual.maxCoeff() : 0.0;
-  result.max_shift_invert_residual = kept > 0 ? result.shift_invert_residual.maxCoeff() : 0.0;
-  result.timings.verification += seconds_since(verify_start);
-  ModalSlice slice;  // the whole band as one slice of the factor at σ
-  slice.shift_omega2 = sigma;
-  slice.lower_omega2 = sigma;
-  slice.upper_omega2 = certifier.certified_shift;
-  slice.sturm_upper = certifier.certified_count;
-  slice.n_modes = static_cast<int>(kept);
-  slice.factorization = "mumps_distributed";
-  slice.n_runs = result.n_attempts;
-  slice.n_requested = result.n_requested;
-  slice.n_solves = n_solves;
-  slice.lanczos_seconds = result.timings.lanczos;
-  result.slices.push_back(slice);
+  result.slices.push_back(band_slice(result, sigma, certifier, kept, n_solves));
 
   std::ostringstream message;
   describe_outcome(message, result, plan, certifier, verdict, kept, n, last_run_converged);
