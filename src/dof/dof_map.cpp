@@ -75,6 +75,58 @@ std::vector<Eigen::Matrix<double, 6, 3>> rbe3_coefficients(const Mesh& mesh, con
   return blocks;
 }
 
+/// The raw multipoint constraints of the rigid links, in node-DOF indices: the terms of each
+/// dependent DOF (`raw`) and the link that defines it (`defined_by`); the DOFs become Dependent in
+/// `status`. InputError for a DOF that is fixed, or dependent in two links.
+void collect_link_terms(const Model& model, std::vector<DofStatus>& status,
+                        std::vector<std::string>& warnings, std::unordered_map<int, RawTerms>& raw,
+                        std::unordered_map<int, std::string>& defined_by) {
+  const Mesh& mesh = model.mesh;
+  auto add_dependent = [&](int index, RawTerms terms, const std::string& link_name) {
+    CARBODY_REQUIRE(status[index] != DofStatus::Fixed,
+                    "rigid link '" << link_name << "': " << dof_label(mesh, index)
+                                   << " is both fixed by a support and dependent in the link; "
+                                      "fix the independent node instead");
+    const auto previous = defined_by.find(index);
+    CARBODY_REQUIRE(previous == defined_by.end(),
+                    "rigid link '" << link_name << "': " << dof_label(mesh, index)
+                                   << " is already dependent in link '"
+                                   << (previous == defined_by.end() ? "" : previous->second)
+                                   << "'; a DOF can be dependent in one link only");
+    status[index] = DofStatus::Dependent;
+    raw[index] = std::move(terms);
+    defined_by[index] = link_name;
+  };
+  for (const auto& link : model.rigid_links) {
+    if (link.type == RigidLinkType::Rbe2) {
+      for (int slave : link.nodes) {
+        const Mat6 T =
+            rigid_offset_transform(mesh.coordinates(slave) - mesh.coordinates(link.master));
+        for (int d = 0; d < kDofsPerNode; ++d) {
+          if (!link.dofs[d]) continue;
+          RawTerms terms;
+          for (int j = 0; j < kDofsPerNode; ++j) {
+            if (T(d, j) != 0.0) terms.emplace_back(kDofsPerNode * link.master + j, T(d, j));
+          }
+          add_dependent(kDofsPerNode * slave + d, std::move(terms), link.name);
+        }
+      }
+    } else {
+      const auto blocks = rbe3_coefficients(mesh, link, warnings);
+      for (int d = 0; d < kDofsPerNode; ++d) {
+        RawTerms terms;
+        for (std::size_t i = 0; i < link.nodes.size(); ++i) {
+          for (int j = 0; j < 3; ++j) {
+            if (blocks[i](d, j) != 0.0)
+              terms.emplace_back(kDofsPerNode * link.nodes[i] + j, blocks[i](d, j));
+          }
+        }
+        add_dependent(kDofsPerNode * link.master + d, std::move(terms), link.name);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 DofMap::DofMap(const Model& model, const std::vector<char>& active) {
@@ -96,49 +148,7 @@ DofMap::DofMap(const Model& model, const std::vector<char>& active) {
   // Raw multipoint constraints, in node-DOF indices.
   std::unordered_map<int, RawTerms> raw;
   std::unordered_map<int, std::string> defined_by;
-  auto add_dependent = [&](int index, RawTerms terms, const std::string& link_name) {
-    CARBODY_REQUIRE(m_status[index] != DofStatus::Fixed,
-                    "rigid link '" << link_name << "': " << dof_label(mesh, index)
-                                   << " is both fixed by a support and dependent in the link; "
-                                      "fix the independent node instead");
-    const auto previous = defined_by.find(index);
-    CARBODY_REQUIRE(previous == defined_by.end(),
-                    "rigid link '" << link_name << "': " << dof_label(mesh, index)
-                                   << " is already dependent in link '"
-                                   << (previous == defined_by.end() ? "" : previous->second)
-                                   << "'; a DOF can be dependent in one link only");
-    m_status[index] = DofStatus::Dependent;
-    raw[index] = std::move(terms);
-    defined_by[index] = link_name;
-  };
-  for (const auto& link : model.rigid_links) {
-    if (link.type == RigidLinkType::Rbe2) {
-      for (int slave : link.nodes) {
-        const Mat6 T =
-            rigid_offset_transform(mesh.coordinates(slave) - mesh.coordinates(link.master));
-        for (int d = 0; d < kDofsPerNode; ++d) {
-          if (!link.dofs[d]) continue;
-          RawTerms terms;
-          for (int j = 0; j < kDofsPerNode; ++j) {
-            if (T(d, j) != 0.0) terms.emplace_back(kDofsPerNode * link.master + j, T(d, j));
-          }
-          add_dependent(kDofsPerNode * slave + d, std::move(terms), link.name);
-        }
-      }
-    } else {
-      const auto blocks = rbe3_coefficients(mesh, link, m_warnings);
-      for (int d = 0; d < kDofsPerNode; ++d) {
-        RawTerms terms;
-        for (std::size_t i = 0; i < link.nodes.size(); ++i) {
-          for (int j = 0; j < 3; ++j) {
-            if (blocks[i](d, j) != 0.0)
-              terms.emplace_back(kDofsPerNode * link.nodes[i] + j, blocks[i](d, j));
-          }
-        }
-        add_dependent(kDofsPerNode * link.master + d, std::move(terms), link.name);
-      }
-    }
-  }
+  collect_link_terms(model, m_status, m_warnings, raw, defined_by);
 
   // Resolve chains of dependencies down to independent (free or fixed) DOFs.
   std::unordered_map<int, RawTerms> resolved;

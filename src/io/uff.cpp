@@ -198,143 +198,121 @@ std::string trimmed(const std::string& text) {
   return text.substr(begin, end - begin + 1);
 }
 
-}  // namespace
-
-ModeShapeSet read_uff(const std::string& path) {
+/// The lines of `path`, numbered from 1, without their carriage returns.
+std::vector<Line> read_lines(const std::string& path) {
   std::ifstream in(path);
   CARBODY_REQUIRE(in, path << ": cannot open the UFF file");
   std::vector<Line> lines;
-  {
-    std::string text;
-    int number = 0;
-    while (std::getline(in, text)) {
-      ++number;
-      if (!text.empty() && text.back() == '\r') text.pop_back();
-      lines.push_back({number, text});
-    }
+  std::string text;
+  int number = 0;
+  while (std::getline(in, text)) {
+    ++number;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    lines.push_back({number, text});
   }
-  const UffParser parser(path);
-  std::vector<long> node_ids;
-  std::vector<Vec3> node_coordinates;
-  std::vector<Dataset55> modes;
-  double length_factor = 1.0;
+  return lines;
+}
 
-  std::size_t i = 0;
-  while (i < lines.size()) {
-    if (trimmed(lines[i].text).empty()) {
-      ++i;
-      continue;
+/// Dataset 2411 (two records a node) or 15 (one) in lines [first, end): node ids and
+/// coordinates (in the file's units).
+void read_nodes(const UffParser& parser, const std::vector<Line>& lines, long type,
+                std::size_t first, std::size_t end, std::vector<long>& node_ids,
+                std::vector<Vec3>& node_coordinates) {
+  const std::size_t step = type == 2411 ? 2 : 1;
+  if ((end - first) % step != 0)
+    parser.fail(lines[end - 1], "dataset 2411: every node needs two records");
+  for (std::size_t k = first; k < end; k += step) {
+    const Line& record = lines[k];
+    Vec3 x;
+    std::vector<long> fields;
+    if (type == 2411) {
+      fields = parser.integers(record, 3);
+      const std::vector<double> xyz = parser.reals(lines[k + 1], true);
+      if (xyz.size() != 3) parser.fail(lines[k + 1], "dataset 2411: expected 3 coordinates");
+      x = Vec3(xyz[0], xyz[1], xyz[2]);
+    } else {
+      fields = parser.integers({record.number, record.text.substr(0, 40)}, 3);
+      const std::vector<double> xyz = parser.reals(
+          {record.number, record.text.size() > 40 ? record.text.substr(40) : ""}, false);
+      if (xyz.size() != 3) parser.fail(record, "dataset 15: expected 3 coordinates");
+      x = Vec3(xyz[0], xyz[1], xyz[2]);
     }
-    if (trimmed(lines[i].text) != "-1")
-      parser.fail(lines[i], "expected the dataset delimiter '    -1'");
-    CARBODY_REQUIRE(i + 1 < lines.size(), path << ":" << lines[i].number
-                                               << ": a dataset delimiter at the end of the file");
-    const Line& type_line = lines[i + 1];
-    const std::vector<long> type_fields =
-        parser.integers({type_line.number, type_line.text.substr(0, 6)}, 1);
-    const long type = type_fields[0];
-    std::size_t end = i + 2;
-    while (end < lines.size() && trimmed(lines[end].text) != "-1") ++end;
-    CARBODY_REQUIRE(end < lines.size(), path << ":" << type_line.number << ": dataset " << type
-                                             << " is not closed by '    -1'");
-    const std::size_t first = i + 2;  // first record of the dataset
-    if (type == 164) {
-      CARBODY_REQUIRE(end - first >= 2,
-                      path << ":" << type_line.number << ": dataset 164 needs two records");
-      const std::vector<double> factors = parser.reals(lines[first + 1], true);
-      if (factors.empty() || factors[0] <= 0.0)
-        parser.fail(lines[first + 1], "dataset 164: expected a positive length factor");
-      length_factor = factors[0];
-    } else if (type == 2411 || type == 15) {
-      const std::size_t step = type == 2411 ? 2 : 1;
-      if ((end - first) % step != 0)
-        parser.fail(lines[end - 1], "dataset 2411: every node needs two records");
-      for (std::size_t k = first; k < end; k += step) {
-        const Line& record = lines[k];
-        Vec3 x;
-        std::vector<long> fields;
-        if (type == 2411) {
-          fields = parser.integers(record, 3);
-          const std::vector<double> xyz = parser.reals(lines[k + 1], true);
-          if (xyz.size() != 3) parser.fail(lines[k + 1], "dataset 2411: expected 3 coordinates");
-          x = Vec3(xyz[0], xyz[1], xyz[2]);
-        } else {
-          fields = parser.integers({record.number, record.text.substr(0, 40)}, 3);
-          const std::vector<double> xyz = parser.reals(
-              {record.number, record.text.size() > 40 ? record.text.substr(40) : ""}, false);
-          if (xyz.size() != 3) parser.fail(record, "dataset 15: expected 3 coordinates");
-          x = Vec3(xyz[0], xyz[1], xyz[2]);
-        }
-        for (int f = 1; f <= 2; ++f) {
-          if (fields[f] != 0 && fields[f] != 1)
-            parser.fail(record, "node " + std::to_string(fields[0]) + ": coordinate system " +
-                                    std::to_string(fields[f]) +
-                                    " (only the global system, 0 or 1, is supported)");
-        }
-        node_ids.push_back(fields[0]);
-        node_coordinates.push_back(x);
-      }
-    } else if (type == 55) {
-      CARBODY_REQUIRE(end - first >= 8, path << ":" << type_line.number
-                                             << ": dataset 55 has fewer than 8 header records");
-      Dataset55 set;
-      set.first_line = type_line.number;
-      const std::string label = trimmed(lines[first + 3].text);
-      set.label = label == "NONE" || label == "None" ? "" : label;
-      const std::vector<long> definition = parser.integers(lines[first + 5], 6);
-      const long analysis = definition[1], characteristic = definition[2],
-                 data_type = definition[4], n_values = definition[5];
-      if (analysis != 2)
-        parser.fail(lines[first + 5], "dataset 55: analysis type " + std::to_string(analysis) +
-                                          " (only 2, normal mode, is read)");
-      if (characteristic != 2 && characteristic != 3)
-        parser.fail(lines[first + 5],
-                    "dataset 55: data characteristic " + std::to_string(characteristic) +
-                        " (only 2, 3-DOF translation, and 3, 6-DOF vector, are read)");
-      if (data_type != 2 && data_type != 4)
-        parser.fail(lines[first + 5], "dataset 55: data type " + std::to_string(data_type) +
-                                          " (only real data, 2 or 4, is read)");
-      const int expected = characteristic == 2 ? 3 : 6;
-      if (n_values != expected)
-        parser.fail(lines[first + 5], "dataset 55: " + std::to_string(n_values) +
-                                          " values per node for data characteristic " +
-                                          std::to_string(characteristic) + " (expected " +
-                                          std::to_string(expected) + ")");
-      set.six_dof = characteristic == 3;
-      parser.integers(lines[first + 6], 4);
-      const std::vector<double> parameters = parser.reals(lines[first + 7], data_type == 4);
-      if (parameters.size() < 3)
-        parser.fail(lines[first + 7],
-                    "dataset 55: record 8 needs frequency, modal mass and damping");
-      set.frequency_hz = parameters[0];
-      set.damping = parameters[2];
-      std::size_t k = first + 8;
-      while (k < end) {
-        const std::vector<long> node = parser.integers(lines[k], 1);
-        std::array<double, 6> values{};
-        int n_read = 0;
-        ++k;
-        while (n_read < expected) {
-          if (k >= end)
-            parser.fail(lines[k - 1], "dataset 55: node " + std::to_string(node[0]) + " has " +
-                                          std::to_string(n_read) + " of " +
-                                          std::to_string(expected) + " values");
-          for (double v : parser.reals(lines[k], data_type == 4)) {
-            if (n_read >= expected)
-              parser.fail(lines[k], "dataset 55: more values than the record 6 count");
-            values[n_read++] = v;
-          }
-          ++k;
-        }
-        set.nodes.push_back(node[0]);
-        set.values.push_back(values);
-      }
-      modes.push_back(std::move(set));
+    for (int f = 1; f <= 2; ++f) {
+      if (fields[f] != 0 && fields[f] != 1)
+        parser.fail(record, "node " + std::to_string(fields[0]) + ": coordinate system " +
+                                std::to_string(fields[f]) +
+                                " (only the global system, 0 or 1, is supported)");
     }
-    i = end + 1;
+    node_ids.push_back(fields[0]);
+    node_coordinates.push_back(x);
   }
-  CARBODY_REQUIRE(!modes.empty(), path << ": no dataset 55 (normal-mode shapes) in the file");
+}
 
+/// Dataset 55 in lines [first, end) (its type line `type_line`): one normal mode.
+Dataset55 read_dataset_55(const UffParser& parser, const std::vector<Line>& lines,
+                          const Line& type_line, std::size_t first, std::size_t end) {
+  const std::string& path = parser.path();
+  CARBODY_REQUIRE(end - first >= 8, path << ":" << type_line.number
+                                         << ": dataset 55 has fewer than 8 header records");
+  Dataset55 set;
+  set.first_line = type_line.number;
+  const std::string label = trimmed(lines[first + 3].text);
+  set.label = label == "NONE" || label == "None" ? "" : label;
+  const std::vector<long> definition = parser.integers(lines[first + 5], 6);
+  const long analysis = definition[1], characteristic = definition[2], data_type = definition[4],
+             n_values = definition[5];
+  if (analysis != 2)
+    parser.fail(lines[first + 5], "dataset 55: analysis type " + std::to_string(analysis) +
+                                      " (only 2, normal mode, is read)");
+  if (characteristic != 2 && characteristic != 3)
+    parser.fail(lines[first + 5],
+                "dataset 55: data characteristic " + std::to_string(characteristic) +
+                    " (only 2, 3-DOF translation, and 3, 6-DOF vector, are read)");
+  if (data_type != 2 && data_type != 4)
+    parser.fail(lines[first + 5], "dataset 55: data type " + std::to_string(data_type) +
+                                      " (only real data, 2 or 4, is read)");
+  const int expected = characteristic == 2 ? 3 : 6;
+  if (n_values != expected)
+    parser.fail(lines[first + 5], "dataset 55: " + std::to_string(n_values) +
+                                      " values per node for data characteristic " +
+                                      std::to_string(characteristic) + " (expected " +
+                                      std::to_string(expected) + ")");
+  set.six_dof = characteristic == 3;
+  parser.integers(lines[first + 6], 4);
+  const std::vector<double> parameters = parser.reals(lines[first + 7], data_type == 4);
+  if (parameters.size() < 3)
+    parser.fail(lines[first + 7], "dataset 55: record 8 needs frequency, modal mass and damping");
+  set.frequency_hz = parameters[0];
+  set.damping = parameters[2];
+  std::size_t k = first + 8;
+  while (k < end) {
+    const std::vector<long> node = parser.integers(lines[k], 1);
+    std::array<double, 6> values{};
+    int n_read = 0;
+    ++k;
+    while (n_read < expected) {
+      if (k >= end)
+        parser.fail(lines[k - 1], "dataset 55: node " + std::to_string(node[0]) + " has " +
+                                      std::to_string(n_read) + " of " + std::to_string(expected) +
+                                      " values");
+      for (double v : parser.reals(lines[k], data_type == 4)) {
+        if (n_read >= expected)
+          parser.fail(lines[k], "dataset 55: more values than the record 6 count");
+        values[n_read++] = v;
+      }
+      ++k;
+    }
+    set.nodes.push_back(node[0]);
+    set.values.push_back(values);
+  }
+  return set;
+}
+
+/// The shapes of the modes at the nodes (coordinates and translations in SI: file value /
+/// `length_factor`); nodes without coordinates when the file has no 2411/15.
+ModeShapeSet mode_shapes(const std::string& path, const std::vector<long>& node_ids,
+                         const std::vector<Vec3>& node_coordinates,
+                         const std::vector<Dataset55>& modes, double length_factor) {
   ModeShapeSet shapes;
   shapes.source = path;
   std::map<long, int> point_of;
@@ -382,6 +360,53 @@ ModeShapeSet read_uff(const std::string& path) {
   }
   shapes.check();
   return shapes;
+}
+
+}  // namespace
+
+ModeShapeSet read_uff(const std::string& path) {
+  const std::vector<Line> lines = read_lines(path);
+  const UffParser parser(path);
+  std::vector<long> node_ids;
+  std::vector<Vec3> node_coordinates;
+  std::vector<Dataset55> modes;
+  double length_factor = 1.0;
+
+  std::size_t i = 0;
+  while (i < lines.size()) {
+    if (trimmed(lines[i].text).empty()) {
+      ++i;
+      continue;
+    }
+    if (trimmed(lines[i].text) != "-1")
+      parser.fail(lines[i], "expected the dataset delimiter '    -1'");
+    CARBODY_REQUIRE(i + 1 < lines.size(), path << ":" << lines[i].number
+                                               << ": a dataset delimiter at the end of the file");
+    const Line& type_line = lines[i + 1];
+    const std::vector<long> type_fields =
+        parser.integers({type_line.number, type_line.text.substr(0, 6)}, 1);
+    const long type = type_fields[0];
+    std::size_t end = i + 2;
+    while (end < lines.size() && trimmed(lines[end].text) != "-1") ++end;
+    CARBODY_REQUIRE(end < lines.size(), path << ":" << type_line.number << ": dataset " << type
+                                             << " is not closed by '    -1'");
+    const std::size_t first = i + 2;  // first record of the dataset
+    if (type == 164) {
+      CARBODY_REQUIRE(end - first >= 2,
+                      path << ":" << type_line.number << ": dataset 164 needs two records");
+      const std::vector<double> factors = parser.reals(lines[first + 1], true);
+      if (factors.empty() || factors[0] <= 0.0)
+        parser.fail(lines[first + 1], "dataset 164: expected a positive length factor");
+      length_factor = factors[0];
+    } else if (type == 2411 || type == 15) {
+      read_nodes(parser, lines, type, first, end, node_ids, node_coordinates);
+    } else if (type == 55) {
+      modes.push_back(read_dataset_55(parser, lines, type_line, first, end));
+    }
+    i = end + 1;
+  }
+  CARBODY_REQUIRE(!modes.empty(), path << ": no dataset 55 (normal-mode shapes) in the file");
+  return mode_shapes(path, node_ids, node_coordinates, modes, length_factor);
 }
 
 }  // namespace carbody

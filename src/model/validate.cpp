@@ -74,10 +74,8 @@ void check_nodes(const Mesh& mesh, std::vector<std::string>& problems) {
     problems.push_back("... and " + std::to_string(bad - kMaxListed) + " more bad nodes");
 }
 
-}  // namespace
-
-void validate(const Model& model) {
-  std::vector<std::string> problems;
+/// Material, thickness, offset and cells of each shell group.
+void check_shells(const Model& model, std::vector<std::string>& problems) {
   for (const auto& shell : model.shells) {
     const std::string what = "shell group '" + shell.group_name + "'";
     check_material(what + " (material '" + shell.material_name + "')", shell.section.material,
@@ -86,6 +84,10 @@ void validate(const Model& model) {
     check(what, Quantity::ShellOffset, shell.section.offset, problems);
     if (shell.group >= 0) check_cells(model, shell.group, what, true, problems);
   }
+}
+
+/// Material, section, orientations, end offsets and cells of each beam group.
+void check_beams(const Model& model, std::vector<std::string>& problems) {
   for (const auto& beam : model.beams) {
     const std::string what = "beam group '" + beam.group_name + "'";
     check_material(what + " (material '" + beam.material_name + "')", beam.section.material,
@@ -117,6 +119,10 @@ void validate(const Model& model) {
     }
     if (beam.group >= 0) check_cells(model, beam.group, what, false, problems);
   }
+}
+
+/// Material, section and cells of each rod group.
+void check_rods(const Model& model, std::vector<std::string>& problems) {
   for (const auto& rod : model.rods) {
     const std::string what = "rod group '" + rod.group_name + "'";
     check_material(what + " (material '" + rod.material_name + "')", rod.section.material,
@@ -127,6 +133,10 @@ void validate(const Model& model) {
           problems);
     if (rod.group >= 0) check_cells(model, rod.group, what, false, problems);
   }
+}
+
+/// Mass, offset and inertia tensor (symmetric, positive semi-definite) of each point mass.
+void check_point_masses(const Model& model, std::vector<std::string>& problems) {
   for (const auto& mass : model.point_masses) {
     const std::string what = "point mass '" + mass.name + "'";
     check(what, Quantity::Mass, mass.mass, problems);
@@ -143,6 +153,10 @@ void validate(const Model& model) {
           ": inertia tensor is not positive semi-definite (check the signs of Ixy, Iyz, Ixz)");
     }
   }
+}
+
+/// Stiffnesses, dampings, ends and axes of each spring.
+void check_springs(const Model& model, std::vector<std::string>& problems) {
   for (const auto& spring : model.springs) {
     const std::string what = "spring '" + spring.name + "'";
     const bool stiffness_ok =
@@ -161,6 +175,10 @@ void validate(const Model& model) {
       problems.push_back(what + ": axes are not orthonormal");
     }
   }
+}
+
+/// Nodes and weights of each rigid link.
+void check_rigid_links(const Model& model, std::vector<std::string>& problems) {
   for (const auto& link : model.rigid_links) {
     const std::string what = "rigid link '" + link.name + "'";
     std::set<int> seen(link.nodes.begin(), link.nodes.end());
@@ -175,6 +193,10 @@ void validate(const Model& model) {
       if (!check(what + " weight", Quantity::Weight, w, problems)) break;
     }
   }
+}
+
+/// The eigenvalue request and the analysis settings.
+void check_analysis(const Model& model, std::vector<std::string>& problems) {
   const AnalysisSettings& a = model.analysis;
   for (const std::string& problem : request_problems(a.request))
     problems.push_back("eigenvalue request (" + a.request.source.where + "): " + problem);
@@ -185,7 +207,10 @@ void validate(const Model& model) {
   else
     check("analysis: shift_fraction", Quantity::Fraction, a.shift_fraction, problems);
   check("analysis: node_tolerance", Quantity::Tolerance, a.node_tolerance, problems);
-  check_nodes(model.mesh, problems);
+}
+
+/// Something to solve for: elements, and some mass among them.
+void check_content(const Model& model, std::vector<std::string>& problems) {
   if (model.shells.empty() && model.beams.empty() && model.rods.empty() &&
       model.point_masses.empty()) {
     problems.push_back("model has no shells, beams, rods or point masses");
@@ -207,6 +232,21 @@ void validate(const Model& model) {
           "the model has no mass: every density rho, non-structural mass, point mass and inertia "
           "is zero");
   }
+}
+
+}  // namespace
+
+void validate(const Model& model) {
+  std::vector<std::string> problems;
+  check_shells(model, problems);
+  check_beams(model, problems);
+  check_rods(model, problems);
+  check_point_masses(model, problems);
+  check_springs(model, problems);
+  check_rigid_links(model, problems);
+  check_analysis(model, problems);
+  check_nodes(model.mesh, problems);
+  check_content(model, problems);
   if (problems.empty()) return;
   std::ostringstream message;
   message << model.source << ": " << problems.size() << " problem(s) in the model:";

@@ -90,21 +90,15 @@ std::vector<std::string> cell_group_names(const Mesh& mesh) {
   return names;
 }
 
-QualityReport check_mesh_quality(const Mesh& mesh, const QualityThresholds& thresholds,
-                                 const std::vector<int>& externally_used_nodes) {
-  check_thresholds(thresholds);
-  QualityReport report;
-  report.thresholds = thresholds;
+namespace {
+
+/// The metrics of every shell, the beam lengths and the degenerate cells (`degeneracy`, per
+/// cell); the cell counts of `report`.
+void evaluate_cells(const Mesh& mesh, const QualityThresholds& thresholds,
+                    const std::vector<std::string>& groups, QualityReport& report,
+                    std::vector<Degeneracy>& degeneracy) {
   const int n_cells = mesh.n_cells();
-  report.n_nodes = static_cast<std::size_t>(mesh.n_nodes());
-  report.n_cells = static_cast<std::size_t>(n_cells);
-  const std::vector<std::string> groups = cell_group_names(mesh);
-
-  for (auto& values : report.element_values) values.assign(static_cast<std::size_t>(n_cells), kNaN);
-  report.element_status.assign(static_cast<std::size_t>(n_cells), QualityStatus::Pass);
-  std::vector<Degeneracy> degeneracy(static_cast<std::size_t>(n_cells), Degeneracy::None);
-
-  // Per-element metrics. Degenerate shells never reach VTK (Verdict returns sentinels for them).
+  // Degenerate shells never reach VTK (Verdict returns sentinels for them).
   VerdictEvaluator verdict;
   for (int index = 0; index < n_cells; ++index) {
     const Cell& cell = mesh.cell(index);
@@ -148,90 +142,101 @@ QualityReport check_mesh_quality(const Mesh& mesh, const QualityThresholds& thre
       report.element_status[index] = QualityStatus::Fail;
     }
   }
-  const std::size_t n_shells = report.n_triangles + report.n_quads;
-  report.triangle_fraction =
-      n_shells > 0 ? static_cast<double>(report.n_triangles) / static_cast<double>(n_shells) : 0.0;
+}
 
-  // Per-metric statistics, threshold classes and bands.
-  std::vector<std::uint8_t> n_failed(static_cast<std::size_t>(n_cells), 0);
-  std::vector<std::uint8_t> n_warned(static_cast<std::size_t>(n_cells), 0);
-  for (const ShellMetric metric : all_shell_metrics()) {
-    MetricSummary& summary = report.metrics[static_cast<int>(metric)];
-    summary.metric = metric;
-    const std::vector<const BandScheme*> schemes = band_schemes_for(metric);
-    std::vector<std::vector<std::size_t>> band_counts;
-    for (const BandScheme* scheme : schemes) band_counts.emplace_back(scheme->bands.size(), 0);
-    const std::vector<double>& values = report.element_values[static_cast<int>(metric)];
-
-    double sum = 0.0;
-    for (int index = 0; index < n_cells; ++index) {
-      const Cell& cell = mesh.cell(index);
-      if (!is_shell(cell.type) || !metric_applies(metric, cell.n_nodes())) continue;
-      ++summary.n_elements;
-      const double value = values[index];
-      if (std::isfinite(value)) {
-        ++summary.n_evaluated;
-        sum += value;
-        summary.min = std::isnan(summary.min) ? value : std::min(summary.min, value);
-        summary.max = std::isnan(summary.max) ? value : std::max(summary.max, value);
-      }
-      const QualityStatus status = degeneracy[index] != Degeneracy::None
-                                       ? QualityStatus::Fail
-                                       : classify(metric, value, cell.n_nodes(), thresholds);
-      switch (status) {
-        case QualityStatus::Pass:
-          ++summary.n_pass;
-          break;
-        case QualityStatus::Warn:
-          ++summary.n_warn;
-          ++n_warned[index];
-          break;
-        case QualityStatus::Fail:
-          ++summary.n_fail;
-          ++n_failed[index];
-          summary.failing_ids.push_back(cell.id);
-          break;
-      }
-      report.element_status[index] = worse(report.element_status[index], status);
-      for (std::size_t s = 0; s < schemes.size(); ++s) {
-        const int band = band_index(*schemes[s], value);
-        if (band >= 0) ++band_counts[s][static_cast<std::size_t>(band)];
-      }
+/// The threshold classes and the bands of one metric's summary, as tables (pass/warn/fail by the
+/// thresholds, then each band scheme of the metric).
+void add_band_tables(ShellMetric metric, const QualityThresholds& thresholds,
+                     const std::vector<const BandScheme*>& schemes,
+                     const std::vector<std::vector<std::size_t>>& band_counts,
+                     MetricSummary& summary) {
+  const auto percent = [&](std::size_t count) {
+    return summary.n_elements > 0
+               ? 100.0 * static_cast<double>(count) / static_cast<double>(summary.n_elements)
+               : 0.0;
+  };
+  const auto ranges = threshold_ranges(metric, thresholds);
+  BandTable threshold_table{"thresholds", "Pass/warn/fail by the configured thresholds", {}};
+  const std::array<std::size_t, 3> counts{{summary.n_pass, summary.n_warn, summary.n_fail}};
+  const std::array<const char*, 3> labels{{"pass", "warn", "fail"}};
+  for (int i = 0; i < 3; ++i) {
+    threshold_table.bands.push_back(
+        {labels[i], kNaN, kNaN, ranges[i], counts[i], percent(counts[i])});
+  }
+  summary.bands.push_back(std::move(threshold_table));
+  for (std::size_t s = 0; s < schemes.size(); ++s) {
+    BandTable table{schemes[s]->key, schemes[s]->title, {}};
+    for (std::size_t b = 0; b < schemes[s]->bands.size(); ++b) {
+      const BandDefinition& band = schemes[s]->bands[b];
+      const std::string range = band.lower == band.upper
+                                    ? format_number(band.lower)
+                                    : format_number(band.lower) + " - " + format_number(band.upper);
+      table.bands.push_back({band.label, band.lower, band.upper, range, band_counts[s][b],
+                             percent(band_counts[s][b])});
     }
-    if (summary.n_evaluated > 0) summary.mean = sum / static_cast<double>(summary.n_evaluated);
-    summary.status = summary.n_fail > 0   ? QualityStatus::Fail
-                     : summary.n_warn > 0 ? QualityStatus::Warn
-                                          : QualityStatus::Pass;
+    summary.bands.push_back(std::move(table));
+  }
+}
 
-    const auto percent = [&](std::size_t count) {
-      return summary.n_elements > 0
-                 ? 100.0 * static_cast<double>(count) / static_cast<double>(summary.n_elements)
-                 : 0.0;
-    };
-    const auto ranges = threshold_ranges(metric, thresholds);
-    BandTable threshold_table{"thresholds", "Pass/warn/fail by the configured thresholds", {}};
-    const std::array<std::size_t, 3> counts{{summary.n_pass, summary.n_warn, summary.n_fail}};
-    const std::array<const char*, 3> labels{{"pass", "warn", "fail"}};
-    for (int i = 0; i < 3; ++i) {
-      threshold_table.bands.push_back(
-          {labels[i], kNaN, kNaN, ranges[i], counts[i], percent(counts[i])});
+/// Statistics, threshold classes and bands of one metric; counts the failed and warned metrics
+/// of each cell in `n_failed`, `n_warned`.
+void summarize_metric(const Mesh& mesh, ShellMetric metric, const QualityThresholds& thresholds,
+                      const std::vector<Degeneracy>& degeneracy, QualityReport& report,
+                      std::vector<std::uint8_t>& n_failed, std::vector<std::uint8_t>& n_warned) {
+  const int n_cells = mesh.n_cells();
+  MetricSummary& summary = report.metrics[static_cast<int>(metric)];
+  summary.metric = metric;
+  const std::vector<const BandScheme*> schemes = band_schemes_for(metric);
+  std::vector<std::vector<std::size_t>> band_counts;
+  for (const BandScheme* scheme : schemes) band_counts.emplace_back(scheme->bands.size(), 0);
+  const std::vector<double>& values = report.element_values[static_cast<int>(metric)];
+
+  double sum = 0.0;
+  for (int index = 0; index < n_cells; ++index) {
+    const Cell& cell = mesh.cell(index);
+    if (!is_shell(cell.type) || !metric_applies(metric, cell.n_nodes())) continue;
+    ++summary.n_elements;
+    const double value = values[index];
+    if (std::isfinite(value)) {
+      ++summary.n_evaluated;
+      sum += value;
+      summary.min = std::isnan(summary.min) ? value : std::min(summary.min, value);
+      summary.max = std::isnan(summary.max) ? value : std::max(summary.max, value);
     }
-    summary.bands.push_back(std::move(threshold_table));
+    const QualityStatus status = degeneracy[index] != Degeneracy::None
+                                     ? QualityStatus::Fail
+                                     : classify(metric, value, cell.n_nodes(), thresholds);
+    switch (status) {
+      case QualityStatus::Pass:
+        ++summary.n_pass;
+        break;
+      case QualityStatus::Warn:
+        ++summary.n_warn;
+        ++n_warned[index];
+        break;
+      case QualityStatus::Fail:
+        ++summary.n_fail;
+        ++n_failed[index];
+        summary.failing_ids.push_back(cell.id);
+        break;
+    }
+    report.element_status[index] = worse(report.element_status[index], status);
     for (std::size_t s = 0; s < schemes.size(); ++s) {
-      BandTable table{schemes[s]->key, schemes[s]->title, {}};
-      for (std::size_t b = 0; b < schemes[s]->bands.size(); ++b) {
-        const BandDefinition& band = schemes[s]->bands[b];
-        const std::string range = band.lower == band.upper ? format_number(band.lower)
-                                                           : format_number(band.lower) + " - " +
-                                                                 format_number(band.upper);
-        table.bands.push_back({band.label, band.lower, band.upper, range, band_counts[s][b],
-                               percent(band_counts[s][b])});
-      }
-      summary.bands.push_back(std::move(table));
+      const int band = band_index(*schemes[s], value);
+      if (band >= 0) ++band_counts[s][static_cast<std::size_t>(band)];
     }
   }
+  if (summary.n_evaluated > 0) summary.mean = sum / static_cast<double>(summary.n_evaluated);
+  summary.status = summary.n_fail > 0   ? QualityStatus::Fail
+                   : summary.n_warn > 0 ? QualityStatus::Warn
+                                        : QualityStatus::Pass;
+  add_band_tables(metric, thresholds, schemes, band_counts, summary);
+}
 
-  // Mesh checks.
+/// The mesh checks: coincident, unused (not in `externally_used_nodes` either) nodes, duplicate
+/// elements, shell normals.
+void run_mesh_checks(const Mesh& mesh, const QualityThresholds& thresholds,
+                     const std::vector<int>& externally_used_nodes, QualityReport& report) {
   report.coincident_nodes = find_coincident_nodes(mesh, thresholds.coincident_node_tolerance);
   for (const int node : find_unused_nodes(mesh, externally_used_nodes)) {
     report.unused_node_ids.push_back(mesh.node_id(node));
@@ -247,7 +252,15 @@ QualityReport check_mesh_quality(const Mesh& mesh, const QualityThresholds& thre
     report.element_status[conflict.cell_b] =
         worse(report.element_status[conflict.cell_b], QualityStatus::Warn);
   }
+}
 
+/// The report's worst shells (thresholds.n_worst_elements of them).
+void find_worst_elements(const Mesh& mesh, const QualityThresholds& thresholds,
+                         const std::vector<std::string>& groups,
+                         const std::vector<Degeneracy>& degeneracy,
+                         const std::vector<std::uint8_t>& n_failed,
+                         const std::vector<std::uint8_t>& n_warned, QualityReport& report) {
+  const int n_cells = mesh.n_cells();
   // Worst shells: degenerate first, then most failed metrics, most warnings, highest equiangular
   // skewness (the ANSYS headline metric), mesh order.
   std::vector<int> shells;
@@ -289,7 +302,35 @@ QualityReport check_mesh_quality(const Mesh& mesh, const QualityThresholds& thre
     }
     report.worst_elements.push_back(std::move(worst));
   }
+}
 
+}  // namespace
+
+QualityReport check_mesh_quality(const Mesh& mesh, const QualityThresholds& thresholds,
+                                 const std::vector<int>& externally_used_nodes) {
+  check_thresholds(thresholds);
+  QualityReport report;
+  report.thresholds = thresholds;
+  const int n_cells = mesh.n_cells();
+  report.n_nodes = static_cast<std::size_t>(mesh.n_nodes());
+  report.n_cells = static_cast<std::size_t>(n_cells);
+  const std::vector<std::string> groups = cell_group_names(mesh);
+
+  for (auto& values : report.element_values) values.assign(static_cast<std::size_t>(n_cells), kNaN);
+  report.element_status.assign(static_cast<std::size_t>(n_cells), QualityStatus::Pass);
+  std::vector<Degeneracy> degeneracy(static_cast<std::size_t>(n_cells), Degeneracy::None);
+  evaluate_cells(mesh, thresholds, groups, report, degeneracy);
+  const std::size_t n_shells = report.n_triangles + report.n_quads;
+  report.triangle_fraction =
+      n_shells > 0 ? static_cast<double>(report.n_triangles) / static_cast<double>(n_shells) : 0.0;
+
+  // Per-metric statistics, threshold classes and bands.
+  std::vector<std::uint8_t> n_failed(static_cast<std::size_t>(n_cells), 0);
+  std::vector<std::uint8_t> n_warned(static_cast<std::size_t>(n_cells), 0);
+  for (const ShellMetric metric : all_shell_metrics())
+    summarize_metric(mesh, metric, thresholds, degeneracy, report, n_failed, n_warned);
+  run_mesh_checks(mesh, thresholds, externally_used_nodes, report);
+  find_worst_elements(mesh, thresholds, groups, degeneracy, n_failed, n_warned, report);
   refresh_status(report);
   return report;
 }

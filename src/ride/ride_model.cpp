@@ -30,6 +30,124 @@ void add_link(LinearSystem& system, const Eigen::VectorXd& difference, double st
   system.C += damping * difference * difference.transpose();
 }
 
+/// The car body of the FE route: mass, inertia and flexibility from the reduced body.
+void read_reduced_carbody(const Reader& reader, const YAML::Node& body, const std::string& path,
+                          RideVehicle& vehicle) {
+  reader.check_keys(body, "carbody", {"length", "reduced_basis", "x_centre"});
+  vehicle.length = reader.positive(body, "length", "carbody", Quantity::Length);
+  const std::filesystem::path basis = std::filesystem::path(path).parent_path() /
+                                      reader.text(body["reduced_basis"], "carbody.reduced_basis");
+  CARBODY_REQUIRE(regular_file_exists(basis.string()),
+                  reader.where(body["reduced_basis"])
+                      << ": carbody.reduced_basis " << basis.string()
+                      << " is not a file (write it with `carbody reduce MODEL --out DIR`)");
+  vehicle.reduced_basis = read_reduced_body_json(basis.string());
+  CARBODY_REQUIRE(vehicle.reduced_basis->floating_frame,
+                  reader.where(body["reduced_basis"])
+                      << ": " << basis.string() << " has modes with rigid-body content "
+                      << "(raw Craig-Bampton); the ride model carries bounce and pitch itself: "
+                         "export a floating-frame "
+                      << "basis (carbody reduce --method free, or craig-bampton without "
+                         "--no-orthonormalize)");
+  vehicle.fe_x_centre = reader.has(body, "x_centre")
+                            ? reader.number(body, "x_centre", "carbody", 0.0, Quantity::Coordinate)
+                            : 0.0;
+  vehicle.body_mass = vehicle.reduced_basis->mass;
+  vehicle.pitch_inertia = vehicle.reduced_basis->inertia_about_center(1, 1);
+}
+
+/// The car body as a uniform free-free beam: mass, pitch inertia, bending stiffness, damping.
+void read_beam_carbody(const Reader& reader, const YAML::Node& body, RideVehicle& vehicle) {
+  reader.check_keys(
+      body, "carbody",
+      {"length", "mass", "pitch_inertia", "bending_frequency_hz", "EI", "damping_ratio"});
+  vehicle.length = reader.positive(body, "length", "carbody", Quantity::Length);
+  vehicle.body_mass = reader.positive(body, "mass", "carbody", Quantity::Mass);
+  vehicle.pitch_inertia = reader.has(body, "pitch_inertia")
+                              ? reader.positive(body, "pitch_inertia", "carbody", Quantity::Inertia)
+                              : vehicle.body_mass * vehicle.length * vehicle.length / 12.0;
+  const bool has_frequency = reader.has(body, "bending_frequency_hz");
+  CARBODY_REQUIRE(has_frequency != reader.has(body, "EI"),
+                  reader.where(body)
+                      << ": 'carbody' needs exactly one of bending_frequency_hz and EI");
+  if (has_frequency) {
+    vehicle.bending_stiffness =
+        dva::FreeFreeBeam::from_bending_frequency(
+            vehicle.length, vehicle.body_mass,
+            reader.positive(body, "bending_frequency_hz", "carbody", Quantity::Frequency))
+            .bending_stiffness();
+  } else {
+    vehicle.bending_stiffness = reader.positive(body, "EI", "carbody", Quantity::BendingStiffness);
+  }
+  vehicle.damping_ratio =
+      reader.nonnegative(body, "damping_ratio", "carbody", 0.02, Quantity::Fraction);
+}
+
+void read_bogies(const Reader& reader, const YAML::Node& bogies, RideVehicle& vehicle) {
+  reader.check_keys(bogies, "bogies", {"mass", "pitch_inertia", "half_distance", "half_wheelbase"});
+  vehicle.bogies.mass = reader.positive(bogies, "mass", "bogies", Quantity::Mass);
+  vehicle.bogies.pitch_inertia =
+      reader.positive(bogies, "pitch_inertia", "bogies", Quantity::Inertia);
+  vehicle.bogies.half_distance =
+      reader.positive(bogies, "half_distance", "bogies", Quantity::Length);
+  vehicle.bogies.half_wheelbase =
+      reader.positive(bogies, "half_wheelbase", "bogies", Quantity::Length);
+}
+
+void read_track(const Reader& reader, const YAML::Node& track, RideVehicle& vehicle) {
+  reader.check_keys(track, "track", {"spectrum", "speed_kmh"});
+  if (reader.has(track, "spectrum"))
+    vehicle.track.spectrum = reader.text(track["spectrum"], "track.spectrum");
+  CARBODY_REQUIRE(vehicle.track.spectrum == "german_low" || vehicle.track.spectrum == "german_high",
+                  reader.where(track) << ": track.spectrum must be german_low or german_high, got '"
+                                      << vehicle.track.spectrum << "'");
+  if (reader.has(track, "speed_kmh"))
+    vehicle.track.speed_kmh = reader.positive(track, "speed_kmh", "track", Quantity::Speed);
+}
+
+/// One equipment item on a body of `length`: rigid, or on its suspension (stiffness or
+/// frequency, damping or damping ratio).
+dva::Absorber read_equipment_item(const Reader& reader, const YAML::Node& node, double length) {
+  reader.check_keys(node, "equipment item",
+                    {"name", "mass", "position", "suspension_frequency_hz", "stiffness", "rigid",
+                     "damping_ratio", "damping", "mounts"});
+  CARBODY_REQUIRE(reader.has(node, "name"), reader.where(node) << ": equipment item needs 'name'");
+  const std::string name = reader.text(node["name"], "equipment item name");
+  const double mass = reader.positive(node, "mass", name, Quantity::Mass);
+  CARBODY_REQUIRE(reader.has(node, "position"), reader.where(node)
+                                                    << ": item '" << name << "' needs 'position'");
+  const double position = reader.required_number(node, "position", name);
+  CARBODY_REQUIRE(position >= 0.0 && position <= length,
+                  reader.where(node) << ": item '" << name << "' position " << position
+                                     << " outside [0, " << length << "] m");
+  const bool rigid = reader.flag(node, "rigid", name, false);
+  const int choices = int(rigid) + int(reader.has(node, "suspension_frequency_hz")) +
+                      int(reader.has(node, "stiffness"));
+  CARBODY_REQUIRE(choices == 1,
+                  reader.where(node)
+                      << ": item '" << name
+                      << "' needs exactly one of suspension_frequency_hz, stiffness, rigid");
+  if (rigid) return dva::rigid_absorber(name, mass, position);
+  const double stiffness =
+      reader.has(node, "stiffness")
+          ? reader.positive(node, "stiffness", name, Quantity::Stiffness)
+          : mass * std::pow(2.0 * kPi *
+                                reader.positive(node, "suspension_frequency_hz", name,
+                                                Quantity::Frequency),
+                            2);
+  double damping = reader.nonnegative(node, "damping", name, 0.0, Quantity::Damping);
+  if (reader.has(node, "damping_ratio"))
+    damping = 2.0 * reader.nonnegative(node, "damping_ratio", name, 0.0, Quantity::Fraction) *
+              std::sqrt(stiffness * mass);
+  dva::Absorber item;
+  item.name = name;
+  item.mass = mass;
+  item.position = position;
+  item.stiffness = stiffness;
+  item.damping = damping;
+  return item;
+}
+
 /// read_ride_vehicle without the net for yaml-cpp exceptions.
 RideVehicle read_vehicle(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "ride vehicle file");
@@ -40,132 +158,22 @@ RideVehicle read_vehicle(const std::string& path) {
                   path << ": a ride vehicle file needs a top-level 'carbody:'");
 
   const YAML::Node body = root["carbody"];
-  if (reader.has(body, "reduced_basis")) {
-    // FE route: mass, inertia and flexibility come from the reduced body.
-    reader.check_keys(body, "carbody", {"length", "reduced_basis", "x_centre"});
-    vehicle.length = reader.positive(body, "length", "carbody", Quantity::Length);
-    const std::filesystem::path basis = std::filesystem::path(path).parent_path() /
-                                        reader.text(body["reduced_basis"], "carbody.reduced_basis");
-    CARBODY_REQUIRE(regular_file_exists(basis.string()),
-                    reader.where(body["reduced_basis"])
-                        << ": carbody.reduced_basis " << basis.string()
-                        << " is not a file (write it with `carbody reduce MODEL --out DIR`)");
-    vehicle.reduced_basis = read_reduced_body_json(basis.string());
-    CARBODY_REQUIRE(vehicle.reduced_basis->floating_frame,
-                    reader.where(body["reduced_basis"])
-                        << ": " << basis.string() << " has modes with rigid-body content "
-                        << "(raw Craig-Bampton); the ride model carries bounce and pitch itself: "
-                           "export a floating-frame "
-                        << "basis (carbody reduce --method free, or craig-bampton without "
-                           "--no-orthonormalize)");
-    vehicle.fe_x_centre = reader.has(body, "x_centre") ? reader.number(body, "x_centre", "carbody",
-                                                                       0.0, Quantity::Coordinate)
-                                                       : 0.0;
-    vehicle.body_mass = vehicle.reduced_basis->mass;
-    vehicle.pitch_inertia = vehicle.reduced_basis->inertia_about_center(1, 1);
-  } else {
-    reader.check_keys(
-        body, "carbody",
-        {"length", "mass", "pitch_inertia", "bending_frequency_hz", "EI", "damping_ratio"});
-    vehicle.length = reader.positive(body, "length", "carbody", Quantity::Length);
-    vehicle.body_mass = reader.positive(body, "mass", "carbody", Quantity::Mass);
-    vehicle.pitch_inertia =
-        reader.has(body, "pitch_inertia")
-            ? reader.positive(body, "pitch_inertia", "carbody", Quantity::Inertia)
-            : vehicle.body_mass * vehicle.length * vehicle.length / 12.0;
-    const bool has_frequency = reader.has(body, "bending_frequency_hz");
-    CARBODY_REQUIRE(has_frequency != reader.has(body, "EI"),
-                    reader.where(body)
-                        << ": 'carbody' needs exactly one of bending_frequency_hz and EI");
-    if (has_frequency) {
-      vehicle.bending_stiffness =
-          dva::FreeFreeBeam::from_bending_frequency(
-              vehicle.length, vehicle.body_mass,
-              reader.positive(body, "bending_frequency_hz", "carbody", Quantity::Frequency))
-              .bending_stiffness();
-    } else {
-      vehicle.bending_stiffness =
-          reader.positive(body, "EI", "carbody", Quantity::BendingStiffness);
-    }
-    vehicle.damping_ratio =
-        reader.nonnegative(body, "damping_ratio", "carbody", 0.02, Quantity::Fraction);
-  }
-
-  if (const YAML::Node bogies = root["bogies"]) {
-    reader.check_keys(bogies, "bogies",
-                      {"mass", "pitch_inertia", "half_distance", "half_wheelbase"});
-    vehicle.bogies.mass = reader.positive(bogies, "mass", "bogies", Quantity::Mass);
-    vehicle.bogies.pitch_inertia =
-        reader.positive(bogies, "pitch_inertia", "bogies", Quantity::Inertia);
-    vehicle.bogies.half_distance =
-        reader.positive(bogies, "half_distance", "bogies", Quantity::Length);
-    vehicle.bogies.half_wheelbase =
-        reader.positive(bogies, "half_wheelbase", "bogies", Quantity::Length);
-  }
+  if (reader.has(body, "reduced_basis"))
+    read_reduced_carbody(reader, body, path, vehicle);
+  else
+    read_beam_carbody(reader, body, vehicle);
+  if (const YAML::Node bogies = root["bogies"]) read_bogies(reader, bogies, vehicle);
   const double half_length = 0.5 * vehicle.length;
   CARBODY_REQUIRE(vehicle.bogies.half_distance < half_length,
                   path << ": bogies.half_distance " << vehicle.bogies.half_distance
                        << " m must be below half the body length " << half_length << " m");
   vehicle.primary = read_suspension(reader, root["primary"], "primary", vehicle.primary);
   vehicle.secondary = read_suspension(reader, root["secondary"], "secondary", vehicle.secondary);
-  if (const YAML::Node track = root["track"]) {
-    reader.check_keys(track, "track", {"spectrum", "speed_kmh"});
-    if (reader.has(track, "spectrum"))
-      vehicle.track.spectrum = reader.text(track["spectrum"], "track.spectrum");
-    CARBODY_REQUIRE(
-        vehicle.track.spectrum == "german_low" || vehicle.track.spectrum == "german_high",
-        reader.where(track) << ": track.spectrum must be german_low or german_high, got '"
-                            << vehicle.track.spectrum << "'");
-    if (reader.has(track, "speed_kmh"))
-      vehicle.track.speed_kmh = reader.positive(track, "speed_kmh", "track", Quantity::Speed);
-  }
-
+  if (const YAML::Node track = root["track"]) read_track(reader, track, vehicle);
   if (const YAML::Node list = root["equipment"]) {
     CARBODY_REQUIRE(list.IsSequence(), reader.where(list) << ": 'equipment' must be a list");
-    for (const auto& node : list) {
-      reader.check_keys(node, "equipment item",
-                        {"name", "mass", "position", "suspension_frequency_hz", "stiffness",
-                         "rigid", "damping_ratio", "damping", "mounts"});
-      CARBODY_REQUIRE(reader.has(node, "name"), reader.where(node)
-                                                    << ": equipment item needs 'name'");
-      const std::string name = reader.text(node["name"], "equipment item name");
-      const double mass = reader.positive(node, "mass", name, Quantity::Mass);
-      CARBODY_REQUIRE(reader.has(node, "position"),
-                      reader.where(node) << ": item '" << name << "' needs 'position'");
-      const double position = reader.required_number(node, "position", name);
-      CARBODY_REQUIRE(position >= 0.0 && position <= vehicle.length,
-                      reader.where(node) << ": item '" << name << "' position " << position
-                                         << " outside [0, " << vehicle.length << "] m");
-      const bool rigid = reader.flag(node, "rigid", name, false);
-      const int choices = int(rigid) + int(reader.has(node, "suspension_frequency_hz")) +
-                          int(reader.has(node, "stiffness"));
-      CARBODY_REQUIRE(choices == 1,
-                      reader.where(node)
-                          << ": item '" << name
-                          << "' needs exactly one of suspension_frequency_hz, stiffness, rigid");
-      if (rigid) {
-        vehicle.equipment.push_back(dva::rigid_absorber(name, mass, position));
-        continue;
-      }
-      const double stiffness =
-          reader.has(node, "stiffness")
-              ? reader.positive(node, "stiffness", name, Quantity::Stiffness)
-              : mass * std::pow(2.0 * kPi *
-                                    reader.positive(node, "suspension_frequency_hz", name,
-                                                    Quantity::Frequency),
-                                2);
-      double damping = reader.nonnegative(node, "damping", name, 0.0, Quantity::Damping);
-      if (reader.has(node, "damping_ratio"))
-        damping = 2.0 * reader.nonnegative(node, "damping_ratio", name, 0.0, Quantity::Fraction) *
-                  std::sqrt(stiffness * mass);
-      dva::Absorber item;
-      item.name = name;
-      item.mass = mass;
-      item.position = position;
-      item.stiffness = stiffness;
-      item.damping = damping;
-      vehicle.equipment.push_back(item);
-    }
+    for (const auto& node : list)
+      vehicle.equipment.push_back(read_equipment_item(reader, node, vehicle.length));
   }
   return vehicle;
 }
