@@ -68,7 +68,7 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, {mem_kb / 2**20:.0f} GiB RAM, {platform.platform()}"
 
 
-VARIANTS = {"default": [], "single": ["--single"], "spectra": ["--block", "0"], "block4": ["--block", "4"],
+VARIANTS = {"default": [], "single": ["--single"], "spectra": ["--spectra"], "block4": ["--block", "4"],
             "block8": ["--block", "8"], "block16": ["--block", "16"]}
 
 

@@ -11,8 +11,9 @@
 /// is analysed and factorised once more by CHOLMOD supernodal LLᵀ (METIS) and the wall time
 /// reported (`ref_analyse_s`, `ref_factorize_s`); peak RSS is read (getrusage) before that step.
 /// Usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--out DIR] [--prims]
-///        [--block P] [--tolerance T] [--basis-gb G] [--no-ref]
-///   --block P: ModalOptions::block_size (0 = KrylovMethod::SpectraLanczos, single-vector).
+///        [--block P | --spectra] [--tolerance T] [--basis-gb G] [--no-ref]
+///   --block P: ModalOptions::block_size P ≥ 1 of the block Krylov–Schur eigensolver.
+///   --spectra: KrylovMethod::SpectraLanczos (Spectra's single-vector Lanczos) instead.
 ///   --tolerance T: ModalOptions::tolerance (Krylov convergence, relative to θ).
 ///   --basis-gb G: ModalOptions::max_basis_gb (the block Krylov basis cap).
 ///   --no-ref: skip the reference factorisations (at millions of DOF they add two factorisations
@@ -21,7 +22,9 @@
 ///   --prims: instead of the solve, the cost of the primitives at σ₀ (CHOLMOD LLᵀ) and at the
 ///            interior shift (2π·fmax/2)² (MUMPS LDLᵀ): factorisation, 20 single solves, one
 ///            16-vector block solve.
-/// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]).
+/// Prints one JSON object on stdout (phases [s], counts, slices, peak RSS [GB]; the eigensolver as
+/// "krylov": "block" or "spectra", and "block": the block size, 0 for Spectra, as in the earlier
+/// records of validation/BENCHMARKS.jsonl).
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/huge_pages.hpp>
@@ -47,8 +50,9 @@
 namespace {
 
 int usage() {
-  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S] [--block P]"
-               " [--tolerance T] [--basis-gb G] [--out DIR] [--prims] [--no-ref]\n";
+  std::cerr << "usage: solver_bench MODEL [--fmax HZ] [--single] [--slice-modes S]"
+               " [--block P | --spectra] [--tolerance T] [--basis-gb G] [--out DIR] [--prims]"
+               " [--no-ref]\n";
   return 2;
 }
 
@@ -65,6 +69,7 @@ int main(int argc, char** argv) {
   bool reference_run = true;
   int slice_modes = 0;
   int block_size = -1;  // -1: the ModalOptions default
+  KrylovMethod krylov = ModalOptions{}.krylov;
   double tolerance = -1.0;
   double basis_gb = -1.0;
   std::string out_dir;
@@ -80,8 +85,11 @@ int main(int argc, char** argv) {
       reference_run = false;
     else if (arg == "--slice-modes" && i + 1 < argc)
       slice_modes = std::atoi(argv[++i]);
-    else if (arg == "--block" && i + 1 < argc)
+    else if (arg == "--block" && i + 1 < argc) {
       block_size = std::atoi(argv[++i]);
+      if (block_size < 1) return usage();
+    } else if (arg == "--spectra")
+      krylov = KrylovMethod::SpectraLanczos;
     else if (arg == "--tolerance" && i + 1 < argc)
       tolerance = std::atof(argv[++i]);
     else if (arg == "--basis-gb" && i + 1 < argc)
@@ -156,7 +164,7 @@ int main(int argc, char** argv) {
     options.allow_slicing = !single;
     options.slice_modes = slice_modes;
     if (block_size > 0) options.block_size = block_size;
-    if (block_size == 0) options.krylov = KrylovMethod::SpectraLanczos;
+    options.krylov = krylov;
     if (tolerance > 0.0) options.tolerance = tolerance;
     if (basis_gb > 0.0) options.max_basis_gb = basis_gb;
     options.verbose = true;
@@ -230,7 +238,8 @@ int main(int argc, char** argv) {
         "\"sturm\":%d,\"status\":\"%s\",\"max_residual\":%.3g,\"read_s\":%.3f,\"dofs_s\":%.3f,"
         "\"assemble_s\":%.3f,\"factorize_s\":%.3f,\"lanczos_s\":%.3f,\"sturm_s\":%.3f,"
         "\"verification_s\":%.3f,"
-        "\"block\":%d,\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,\"peak_rss_gb\":%.3f,"
+        "\"block\":%d,\"krylov\":\"%s\",\"solve_s\":%.3f,\"post_s\":%.3f,\"output_s\":%.3f,"
+        "\"peak_rss_gb\":%.3f,"
         "\"ref_analyse_factorize_s\":%.3f,\"ref_factorize_s\":%.3f,\"nnz_L\":%.0f,\"ref_measured\":"
         "%s,"
         "\"slices\":[%s],\"message\":\"%s\"}\n",
@@ -238,7 +247,8 @@ int main(int argc, char** argv) {
         static_cast<int>(system.K.rows()), nnz_k, n_modes, sturm, status.c_str(), max_residual,
         read_s, dofs_s, assemble_s, timings.factorize, timings.lanczos, timings.sturm,
         timings.verification,
-        options.krylov == KrylovMethod::BlockKrylovSchur ? options.block_size : 0, solve_s, post_s,
+        options.krylov == KrylovMethod::BlockKrylovSchur ? options.block_size : 0,
+        options.krylov == KrylovMethod::BlockKrylovSchur ? "block" : "spectra", solve_s, post_s,
         output_s, rss_gb, ref_first_s, ref_factorize_s, lnz, reference_run ? "true" : "false",
         slices.str().c_str(), message.c_str());
     return 0;
