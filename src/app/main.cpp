@@ -75,6 +75,9 @@ Command add_solve(CLI::App& app) {
                                                   {"slepc", carbody::Backend::Slepc}},
           CLI::ignore_case))
       ->default_str("serial");
+  command->add_flag("--out-of-core", s->options.factor_out_of_core,
+                    "slepc backend: MUMPS keeps its factors on disk ($MUMPS_OOC_TMPDIR, else "
+                    "/tmp) for bodies whose factor does not fit in memory");
   return {command, [s] {
             if (*s->modes_option) s->options.modes = s->modes;
             if (*s->fmin_option) s->options.fmin_hz = s->fmin;

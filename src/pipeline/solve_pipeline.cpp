@@ -141,8 +141,8 @@ void solve_serial(const Model& model, const DofMap& dofs, bool verbose, Stopwatc
 #ifdef CARBODY_HAVE_PETSC
 /// The same over the MPI ranks (distributed/distributed_system.hpp, solver/slepc_modal_solver.hpp);
 /// progress on rank 0 only.
-void solve_distributed(const Model& model, const DofMap& dofs, bool verbose, Stopwatch& clock,
-                       SolveOutcome& outcome) {
+void solve_distributed(const Model& model, const DofMap& dofs, bool verbose,
+                       bool factor_out_of_core, Stopwatch& clock, SolveOutcome& outcome) {
   CARBODY_REQUIRE(PetscSession::active(),
                   "--backend slepc: PETSc is not initialised (the CLI starts it for this backend)");
   const bool log = verbose && PetscSession::rank() == 0;
@@ -161,6 +161,7 @@ void solve_distributed(const Model& model, const DofMap& dofs, bool verbose, Sto
   ModalOptions options;
   options.shift_fraction = model.analysis.shift_fraction;
   options.verbose = log;
+  options.factor_out_of_core = factor_out_of_core;
   // One shift: SLEPc's spectrum slicing (ModalOptions::allow_slicing) certifies its bands, but its
   // pairs miss the shift-invert residual limit (docs/distributed.md, Limitations).
   options.allow_slicing = false;
@@ -195,7 +196,11 @@ bool have_distributed_backend() {
 #endif
 }
 
-SolveOutcome solve_model(const Model& model, bool verbose, Backend backend) {
+SolveOutcome solve_model(const Model& model, bool verbose, Backend backend,
+                         bool factor_out_of_core) {
+  CARBODY_REQUIRE(!factor_out_of_core || backend == Backend::Slepc,
+                  "--out-of-core: only the distributed backend has an out-of-core factor (use "
+                  "--backend slepc)");
   SolveOutcome outcome;
   Stopwatch clock;
   outcome.model_file = model.source;
@@ -224,7 +229,7 @@ SolveOutcome solve_model(const Model& model, bool verbose, Backend backend) {
   }
   if (backend == Backend::Slepc) {
 #ifdef CARBODY_HAVE_PETSC
-    solve_distributed(model, dofs, verbose, clock, outcome);
+    solve_distributed(model, dofs, verbose, factor_out_of_core, clock, outcome);
 #else
     CARBODY_REQUIRE(false,
                     "--backend slepc: this build has no distributed backend (configure "
@@ -348,7 +353,7 @@ int run_solve(const SolveOptions& options) {
   }
   const double quality_seconds = clock.lap();
 
-  SolveOutcome outcome = solve_model(model, verbose, options.backend);
+  SolveOutcome outcome = solve_model(model, verbose, options.backend, options.factor_out_of_core);
   outcome.timings.insert(outcome.timings.begin(), {"quality", quality_seconds});
   outcome.timings.insert(outcome.timings.begin(), {"read", read_seconds});
   clock.lap();

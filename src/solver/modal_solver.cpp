@@ -179,6 +179,8 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
                   "solve_modal: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
                                      << "x" << M.cols() << ") must be square and of the same size");
   const ModalRequest request = checked_request(asked, options);
+  CARBODY_REQUIRE(!options.factor_out_of_core,
+                  "an out-of-core factor needs the distributed backend (--backend slepc)");
 
   const ProgressLog log(options.verbose);
   const Index n = K.rows();

@@ -33,6 +33,11 @@ void configure_mumps_for_inertia(PC pc) {
   check_petsc(MatMumpsSetIcntl(factor, 13, 1), "MatMumpsSetIcntl(13)");
 }
 
+/// ICNTL(22) = 1: MUMPS writes the factors to disk (ModalOptions::factor_out_of_core).
+void configure_mumps_out_of_core(Mat factor, bool out_of_core) {
+  check_petsc(MatMumpsSetIcntl(factor, 22, out_of_core ? 1 : 0), "MatMumpsSetIcntl(22)");
+}
+
 /// KSPPREONLY + PCCHOLESKY with MUMPS: one application of the factor per solve.
 void use_mumps_cholesky(KSP ksp) {
   check_petsc(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
@@ -50,6 +55,7 @@ struct Owned {
   Owned(const Owned&) = delete;
   Owned& operator=(const Owned&) = delete;
   ~Owned() { Destroy(&get); }
+  void reset() { Destroy(&get); }  ///< destroys the object now (get becomes null)
 };
 using OwnedMat = Owned<Mat, MatDestroy>;
 using OwnedVec = Owned<Vec, VecDestroy>;
@@ -78,10 +84,26 @@ struct OwnedVecs {
   }
 };
 
-/// Computed pairs: eigenvalues ascending, each with its distributed eigenvector (owned).
+/// Computed pairs: eigenvalues ascending, each with its distributed eigenvector (owned) and, once
+/// checked against the factor it was computed with, its shift-invert residual.
 struct ComputedPairs {
   EigenPairs values;
   OwnedVecs vectors;
+  Eigen::VectorXd shift_invert_residual;  ///< ρ per pair (shift_invert_residuals); empty before
+  /// Removes pair k (its vector destroyed).
+  void erase(Index k) {
+    const auto at = static_cast<std::size_t>(k);
+    VecDestroy(&vectors.v[at]);
+    vectors.v.erase(vectors.v.begin() + static_cast<std::ptrdiff_t>(at));
+    auto without = [k](const Eigen::VectorXd& x) {
+      if (x.size() == 0) return x;
+      Eigen::VectorXd y(x.size() - 1);
+      y << x.head(k), x.tail(x.size() - 1 - k);
+      return y;
+    };
+    values.omega2 = without(values.omega2);
+    shift_invert_residual = without(shift_invert_residual);
+  }
 };
 
 /// The converged pairs of the EPS's last solve, ascending.
@@ -107,23 +129,64 @@ ComputedPairs converged_pairs(EPS eps, Vec like) {
   return pairs;
 }
 
-/// The union of two sets of pairs, ascending (both are moved from).
+/// The union of two sets of pairs, ascending (both are moved from; their residuals, where both
+/// have them, go with the pairs).
 ComputedPairs merged(ComputedPairs& a, ComputedPairs& b) {
-  std::vector<std::pair<double, Vec>> all;
+  struct Pair {
+    double omega2;
+    Vec vector;
+    double residual;
+  };
+  std::vector<Pair> all;
+  const bool checked = a.shift_invert_residual.size() == a.values.size() &&
+                       b.shift_invert_residual.size() == b.values.size();
   for (ComputedPairs* set : {&a, &b}) {
     for (Index k = 0; k < set->values.size(); ++k)
-      all.emplace_back(set->values.omega2[k], set->vectors.v[static_cast<std::size_t>(k)]);
+      all.push_back({set->values.omega2[k], set->vectors.v[static_cast<std::size_t>(k)],
+                     checked ? set->shift_invert_residual[k] : 0.0});
     set->vectors.v.clear();
     set->values = EigenPairs{};
+    set->shift_invert_residual.resize(0);
   }
-  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(all.begin(), all.end(), [](const Pair& x, const Pair& y) { return x.omega2 < y.omega2; });
   ComputedPairs result;
-  result.values.omega2.resize(static_cast<Index>(all.size()));
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    result.values.omega2[static_cast<Index>(k)] = all[k].first;
-    result.vectors.v.push_back(all[k].second);
+  const auto count = static_cast<Index>(all.size());
+  result.values.omega2.resize(count);
+  if (checked) result.shift_invert_residual.resize(count);
+  for (Index k = 0; k < count; ++k) {
+    const Pair& pair = all[static_cast<std::size_t>(k)];
+    result.values.omega2[k] = pair.omega2;
+    result.vectors.v.push_back(pair.vector);
+    if (checked) result.shift_invert_residual[k] = pair.residual;
   }
   return result;
+}
+
+/// ρ_j = ‖Cφ_j − θ_jφ_j‖_M / (|θ_j| ‖φ_j‖_M), C = (K − σM)⁻¹M, θ_j = 1/(ω²_j − σ), of every pair,
+/// with the factor of K − σM behind `ksp` (the acceptance test of modal_pairs.hpp, in parallel).
+Eigen::VectorXd shift_invert_residuals(KSP ksp, Mat M, const ComputedPairs& pairs, double sigma) {
+  const Index count = pairs.values.size();
+  Eigen::VectorXd rho(count);
+  if (count == 0) return rho;
+  OwnedVec M_phi, work, M_work;
+  check_petsc(VecDuplicate(pairs.vectors.v[0], &M_phi.get), "VecDuplicate");
+  check_petsc(VecDuplicate(M_phi.get, &work.get), "VecDuplicate");
+  check_petsc(VecDuplicate(M_phi.get, &M_work.get), "VecDuplicate");
+  for (Index j = 0; j < count; ++j) {
+    Vec phi = pairs.vectors.v[static_cast<std::size_t>(j)];
+    check_petsc(MatMult(M, phi, M_phi.get), "MatMult");
+    PetscScalar mass = 0.0, residual_mass = 0.0;
+    check_petsc(VecDot(phi, M_phi.get, &mass), "VecDot");
+    check_petsc(KSPSolve(ksp, M_phi.get, work.get), "KSPSolve");
+    const double theta = 1.0 / (pairs.values.omega2[j] - sigma);
+    check_petsc(VecAXPY(work.get, -theta, phi), "VecAXPY");
+    check_petsc(MatMult(M, work.get, M_work.get), "MatMult");
+    check_petsc(VecDot(work.get, M_work.get, &residual_mass), "VecDot");
+    const double norm = std::sqrt(std::max(PetscRealPart(mass), 0.0));
+    rho[j] = std::sqrt(std::max(PetscRealPart(residual_mass), 0.0)) /
+             (std::abs(theta) * (norm > 0.0 ? norm : 1.0));
+  }
+  return rho;
 }
 
 /// MUMPS INFO(9) (factor entries; negative: millions), INFO(15) and INFO(16) (estimated and
@@ -198,7 +261,8 @@ struct ShiftedFactor {
   OwnedKsp ksp;
   Mat factor = nullptr;
   /// Factorises; `count`: with MUMPS' null-pivot detection (ICNTL(24)) for a Sturm count.
-  ShiftedFactor(const DistributedPencil& pencil, double shift_omega2, bool count) {
+  ShiftedFactor(const DistributedPencil& pencil, double shift_omega2, bool count,
+                bool out_of_core) {
     check_petsc(MatDuplicate(pencil.K, MAT_COPY_VALUES, &shifted.get), "MatDuplicate");
     check_petsc(MatAXPY(shifted.get, -shift_omega2, pencil.M, SAME_NONZERO_PATTERN), "MatAXPY");
     check_petsc(KSPCreate(PETSC_COMM_WORLD, &ksp.get), "KSPCreate");
@@ -209,16 +273,67 @@ struct ShiftedFactor {
     configure_mumps_for_inertia(pc);
     check_petsc(PCFactorGetMatrix(pc, &factor), "PCFactorGetMatrix");
     if (count) check_petsc(MatMumpsSetIcntl(factor, 24, 1), "MatMumpsSetIcntl(24)");
+    configure_mumps_out_of_core(factor, out_of_core);
     check_petsc(KSPSetUp(ksp.get), "KSPSetUp (MUMPS factorisation)");
   }
 };
 
 }  // namespace
 
-SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double shift_omega2) {
+namespace {
+
+/// How the eigensolve is set up: one shift σ, or spectrum slicing over [low, high] in slices of
+/// slice_size modes; the factors in-core or out-of-core.
+struct EpsSetup {
+  bool sliced = false;
+  Index slice_size = 0;
+  double interval_low = 0.0, interval_high = 0.0;  ///< [rad²/s²], slicing only
+  bool out_of_core = false;
+};
+
+/// A Krylov–Schur EPS for K φ = ω² M φ with shift-and-invert at σ on the distributed MUMPS
+/// Cholesky (slepc_modal_solver.hpp); `ksp`: its linear solver.
+void create_eps(const DistributedPencil& pencil, double sigma, const EpsSetup& setup, OwnedEps& eps,
+                KSP& ksp) {
+  check_petsc(EPSCreate(PETSC_COMM_WORLD, &eps.get), "EPSCreate");
+  check_petsc(EPSSetOperators(eps.get, pencil.K, pencil.M), "EPSSetOperators");
+  check_petsc(EPSSetProblemType(eps.get, EPS_GHEP), "EPSSetProblemType");
+  check_petsc(EPSSetType(eps.get, EPSKRYLOVSCHUR), "EPSSetType");
+  ST st = nullptr;
+  check_petsc(EPSGetST(eps.get, &st), "EPSGetST");
+  check_petsc(STSetType(st, STSINVERT), "STSetType");
+  check_petsc(STSetMatStructure(st, SAME_NONZERO_PATTERN), "STSetMatStructure");
+  check_petsc(STGetKSP(st, &ksp), "STGetKSP");
+  use_mumps_cholesky(ksp);
+  // The ST's factor exists only once the EPS is set up: its MUMPS controls go through the
+  // options database (prefix st_).
+  check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_22", setup.out_of_core ? "1" : "0"),
+              "PetscOptionsSetValue");
+  if (setup.sliced) {
+    // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
+    check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
+                "PetscOptionsSetValue");
+    check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_ALL), "EPSSetWhichEigenpairs");
+    check_petsc(EPSSetInterval(eps.get, setup.interval_low, setup.interval_high),
+                "EPSSetInterval");
+    check_petsc(EPSKrylovSchurSetDimensions(eps.get, static_cast<PetscInt>(setup.slice_size),
+                                            PETSC_DEFAULT, PETSC_DEFAULT),
+                "EPSKrylovSchurSetDimensions");
+  } else {
+    check_petsc(EPSSetTarget(eps.get, sigma), "EPSSetTarget");
+    check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
+  }
+  check_petsc(EPSSetPurify(eps.get, PETSC_FALSE), "EPSSetPurify");
+  check_petsc(EPSSetFromOptions(eps.get), "EPSSetFromOptions");
+}
+
+}  // namespace
+
+SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double shift_omega2,
+                                         bool out_of_core) {
   SturmCountResult result;
   try {
-    const ShiftedFactor shifted(pencil, shift_omega2, true);
+    const ShiftedFactor shifted(pencil, shift_omega2, true, out_of_core);
     PetscInt negative = 0, zero = 0, positive = 0;
     check_petsc(MatGetInertia(shifted.factor, &negative, &zero, &positive), "MatGetInertia");
     result.ok = true;
@@ -258,7 +373,10 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       request.source.where, "); n=", n);
 
   const CountFunction counted_sturm = timed_count(
-      [&](double shift) { return distributed_sturm_count(pencil, shift); }, result.timings.sturm);
+      [&](double shift) {
+        return distributed_sturm_count(pencil, shift, options.factor_out_of_core);
+      },
+      result.timings.sturm);
   std::string notes;
   const NoteFunction null_pivot_note = null_pivot_noter(notes);
   if (const auto early = count_before_solve(request, n, options, counted_sturm, null_pivot_note,
@@ -275,34 +393,12 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
                       static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size;
   const double interval_low = std::isfinite(plan.omega2_low) ? plan.omega2_low : sigma;
 
+  const EpsSetup setup{sliced, slice_size, interval_low, plan.omega2_high,
+                        options.factor_out_of_core};
   OwnedEps eps;
   KSP ksp = nullptr;
   try {
-    check_petsc(EPSCreate(PETSC_COMM_WORLD, &eps.get), "EPSCreate");
-    check_petsc(EPSSetOperators(eps.get, pencil.K, pencil.M), "EPSSetOperators");
-    check_petsc(EPSSetProblemType(eps.get, EPS_GHEP), "EPSSetProblemType");
-    check_petsc(EPSSetType(eps.get, EPSKRYLOVSCHUR), "EPSSetType");
-    ST st = nullptr;
-    check_petsc(EPSGetST(eps.get, &st), "EPSGetST");
-    check_petsc(STSetType(st, STSINVERT), "STSetType");
-    check_petsc(STSetMatStructure(st, SAME_NONZERO_PATTERN), "STSetMatStructure");
-    check_petsc(STGetKSP(st, &ksp), "STGetKSP");
-    use_mumps_cholesky(ksp);
-    if (sliced) {
-      // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
-      check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
-                  "PetscOptionsSetValue");
-      check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_ALL), "EPSSetWhichEigenpairs");
-      check_petsc(EPSSetInterval(eps.get, interval_low, plan.omega2_high), "EPSSetInterval");
-      check_petsc(EPSKrylovSchurSetDimensions(eps.get, static_cast<PetscInt>(slice_size),
-                                              PETSC_DEFAULT, PETSC_DEFAULT),
-                  "EPSKrylovSchurSetDimensions");
-    } else {
-      check_petsc(EPSSetTarget(eps.get, sigma), "EPSSetTarget");
-      check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
-    }
-    check_petsc(EPSSetPurify(eps.get, PETSC_FALSE), "EPSSetPurify");
-    check_petsc(EPSSetFromOptions(eps.get), "EPSSetFromOptions");
+    create_eps(pencil, sigma, setup, eps, ksp);
   } catch (const NumericalError& error) {
     return finish_empty(ModalStatus::FactorizationFailed, error.what());
   }
@@ -314,7 +410,8 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   // space finds one direction per distinct eigenvalue in exact arithmetic, so the missing copies
   // of a repeated eigenvalue (rigid modes, symmetric pairs) are found in the deflated space.
   ComputedPairs locked, found;
-  long n_solves = 0;
+  long n_solves = 0;               // operator applications of every EPS so far
+  long n_solves_destroyed = 0;     // … of the EPSs already destroyed
   bool last_run_converged = true;
   // The N lowest: a first run at the trial shift, to a loose tolerance, estimates the band of the
   // wanted modes; the shift is then refined as in the serial solver (shift_for_lowest).
@@ -322,19 +419,24 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   constexpr double kEstimateTolerance = 1e-4;
   OwnedVec like;
   check_petsc(MatCreateVecs(pencil.K, &like.get, nullptr), "MatCreateVecs");
+  const double column_gb = 8.0 * static_cast<double>(n) / 1e9;  // one basis column, all ranks
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     result.n_attempts = attempt;
     const Index n_locked = locked.values.size();
     const Index need = std::max({plan.wanted - n_locked, certifier.missing, Index{1}});
     const Index margin = std::max(need / 10, Index{4}) << (attempt - 1);
     const Index nev = std::min(need + margin, n - n_locked);
-    const Index ncv = std::min(std::max(2 * nev + 1, nev + 20), n - n_locked);
+    // ARPACK's ncv ≥ 2 nev, within the basis budget (as the serial block basis), not below nev + 16.
+    const auto budget = static_cast<Index>(options.max_basis_gb / column_gb);
+    const Index ncv = std::min(std::max(std::min(std::max(2 * nev + 1, nev + 20), budget), nev + 16),
+                               n - n_locked);
     result.n_requested = static_cast<int>(nev);
     log("attempt ", attempt, estimating ? " (estimate)" : "", ": nev=", nev, ", ncv=", ncv,
         ", sigma=", sigma, ", ", n_locked, " locked");
     const auto start = Clock::now();
     ComputedPairs computed;
     try {
+      if (!eps.get) create_eps(pencil, sigma, setup, eps, ksp);
       if (n_locked > 0)
         check_petsc(
             EPSSetDeflationSpace(eps.get, static_cast<PetscInt>(n_locked), locked.vectors.v.data()),
@@ -348,7 +450,12 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       computed = converged_pairs(eps.get, like.get);
       PetscInt solves = 0;
       check_petsc(KSPGetTotalIterations(ksp, &solves), "KSPGetTotalIterations");
-      n_solves = solves;
+      n_solves = n_solves_destroyed + solves;
+      if (!estimating && !sliced) {
+        // Checked against this run's factor, which is freed below.
+        computed.shift_invert_residual = shift_invert_residuals(ksp, pencil.M, computed, sigma);
+        result.factor_per_rank = factor_per_rank(ksp);
+      }
     } catch (const NumericalError& error) {
       result.timings.lanczos += seconds_since(start);
       return finish_empty(ModalStatus::FactorizationFailed, error.what());
@@ -371,16 +478,13 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       --attempt;  // the estimate is not an attempt of the certificate
       continue;
     }
+    // The EPS (basis, copy of K − σM, factor) goes before the certificate's counts factorise.
+    n_solves_destroyed = n_solves;
+    eps.reset();
+    ksp = nullptr;
     found = merged(locked, computed);
     const int withheld = options.withhold_mode_for_testing;
-    if (withheld >= 0 && withheld < static_cast<int>(found.values.size())) {
-      VecDestroy(&found.vectors.v[static_cast<std::size_t>(withheld)]);
-      found.vectors.v.erase(found.vectors.v.begin() + withheld);
-      Eigen::VectorXd values(found.values.size() - 1);
-      values << found.values.omega2.head(withheld),
-          found.values.omega2.tail(values.size() - withheld);
-      found.values.omega2 = values;
-    }
+    if (withheld >= 0 && withheld < static_cast<int>(found.values.size())) found.erase(withheld);
     verdict = certifier.apply(found.values, sigma);
     if (verdict != Verdict::Missing || sliced) break;  // slicing: SLEPc's own inertia bounds
     log("certificate: ", certifier.failure, " Retrying with the ", found.values.size(),
@@ -388,7 +492,6 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
     if (attempt < options.max_attempts) std::swap(locked, found);
   }
   result.n_operator_applications = static_cast<int>(n_solves);
-  if (!sliced) result.factor_per_rank = factor_per_rank(ksp);
   result.eigensolver = sliced ? "SLEPc Krylov-Schur, spectrum slicing (MUMPS inertia)"
                               : "SLEPc Krylov-Schur (MUMPS shift-invert)";
   record_certificate(result, plan, certifier, verdict);
@@ -398,49 +501,38 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   const auto verify_start = Clock::now();
   result.modes.setZero(n, kept);
   result.relative_residual.resize(kept);
-  result.shift_invert_residual.resize(kept);
   try {
-    OwnedVec phi, K_phi, M_phi, work;
-    check_petsc(MatCreateVecs(pencil.K, &phi.get, &K_phi.get), "MatCreateVecs");
-    check_petsc(VecDuplicate(phi.get, &M_phi.get), "VecDuplicate");
-    check_petsc(VecDuplicate(phi.get, &work.get), "VecDuplicate");
-    result.omega2 = found.values.omega2.head(kept);
-    // The residuals' operator: the eigensolver's factor at σ, or after slicing (whose factors are
-    // at the slices' interior shifts) a factor of its own at σ < 0.
-    std::optional<ShiftedFactor> below_spectrum;
     if (sliced) {
-      below_spectrum.emplace(pencil, sigma, false);
-      result.factor_per_rank = factor_per_rank(below_spectrum->ksp.get);
+      // The slices' factors are at their interior shifts: the residuals' operator is a factor
+      // of its own at σ < 0.
+      const ShiftedFactor below_spectrum(pencil, sigma, false, options.factor_out_of_core);
+      result.factor_per_rank = factor_per_rank(below_spectrum.ksp.get);
+      found.shift_invert_residual =
+          shift_invert_residuals(below_spectrum.ksp.get, pencil.M, found, sigma);
     }
-    KSP residual_ksp = sliced ? below_spectrum->ksp.get : ksp;
+    result.shift_invert_residual = found.shift_invert_residual.head(kept);
+    OwnedVec K_phi, M_phi, work;
+    check_petsc(MatCreateVecs(pencil.K, &K_phi.get, &M_phi.get), "MatCreateVecs");
+    check_petsc(VecDuplicate(M_phi.get, &work.get), "VecDuplicate");
+    result.omega2 = found.values.omega2.head(kept);
     OwnedVecs M_owned;
     M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
     std::vector<Vec>& M_modes = M_owned.v;
-    ModeGatherer gatherer(phi.get, pencil.original_equation);
+    ModeGatherer gatherer(like.get, pencil.original_equation);
     const double shift_scale = std::abs(sigma);
     for (Index j = 0; j < kept; ++j) {
       const double value = result.omega2[j];
-      check_petsc(VecCopy(found.vectors.v[static_cast<std::size_t>(j)], phi.get), "VecCopy");
-      check_petsc(MatMult(pencil.M, phi.get, M_phi.get), "MatMult");
+      Vec& phi = found.vectors.v[static_cast<std::size_t>(j)];
+      check_petsc(MatMult(pencil.M, phi, M_phi.get), "MatMult");
       PetscScalar modal_mass = 0.0;
-      check_petsc(VecDot(phi.get, M_phi.get, &modal_mass), "VecDot");
+      check_petsc(VecDot(phi, M_phi.get, &modal_mass), "VecDot");
       if (PetscRealPart(modal_mass) > 0.0) {
         const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
-        check_petsc(VecScale(phi.get, scale), "VecScale");
+        check_petsc(VecScale(phi, scale), "VecScale");
         check_petsc(VecScale(M_phi.get, scale), "VecScale");
       }
-      // ρ = ‖Cφ − θφ‖_M / (|θ|‖φ‖_M), C = (K − σM)⁻¹M, θ = 1/(ω² − σ), with the EPS's factor.
-      check_petsc(KSPSolve(residual_ksp, M_phi.get, work.get), "KSPSolve");
-      const double theta = 1.0 / (value - sigma);
-      check_petsc(VecAXPY(work.get, -theta, phi.get), "VecAXPY");
-      check_petsc(MatMult(pencil.M, work.get, K_phi.get),
-                  "MatMult");  // K_phi as scratch: M(Cφ − θφ)
-      PetscScalar residual_mass = 0.0;
-      check_petsc(VecDot(work.get, K_phi.get, &residual_mass), "VecDot");
-      result.shift_invert_residual[j] =
-          std::sqrt(std::max(PetscRealPart(residual_mass), 0.0)) / std::abs(theta);
       // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
-      check_petsc(MatMult(pencil.K, phi.get, K_phi.get), "MatMult");
+      check_petsc(MatMult(pencil.K, phi, K_phi.get), "MatMult");
       PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
       check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
       check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
@@ -451,7 +543,8 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
       check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
       check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
-      gatherer.gather(phi.get, result.modes.col(j));
+      gatherer.gather(phi, result.modes.col(j));
+      check_petsc(VecDestroy(&phi), "VecDestroy");  // gathered: the distributed copy goes
       // Sign rule of mass_normalise on the gathered mode (the same on every rank).
       const bool flipped = [&] {
         Eigen::VectorXd copy = result.modes.col(j);
@@ -460,15 +553,15 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       }();
       if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
     }
+    found.vectors.destroy();
     // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
     // per column (VecMDot of the scattered mode against all M φ_j).
     double gram_error = 0.0;
     std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
     for (Index i = 0; i < kept; ++i) {
-      scatter_local(result.modes.col(i), phi.get, pencil.original_equation);
-      if (kept > 0)
-        check_petsc(VecMDot(phi.get, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
-                    "VecMDot");
+      scatter_local(result.modes.col(i), work.get, pencil.original_equation);
+      check_petsc(VecMDot(work.get, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
+                  "VecMDot");
       for (Index j = 0; j < kept; ++j) {
         const double target = i == j ? 1.0 : 0.0;
         gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));

@@ -31,6 +31,8 @@ struct SolveOptions {
   std::optional<int> max_modes;
   bool quiet = false;  ///< no progress on stderr, no table on stdout
   Backend backend = Backend::Serial;
+  /// --out-of-core (slepc only): MUMPS keeps its factors on disk (ModalOptions::factor_out_of_core).
+  bool factor_out_of_core = false;
   std::string units =
       "SI";  ///< unit system of a .inp/.bdf deck: SI, mm-t-s or in-lbf-s (deck_common.hpp)
 };
@@ -49,8 +51,10 @@ void apply_request_options(const SolveOptions& options, ModalRequest& request);
 double rigid_reference_hz(const ModalResult& modal);
 
 /// Solves an in-memory model (used by the CLI and by tests). Never throws for a numerical outcome:
-/// see SolveOutcome::status. Throws InputError for bad input.
-SolveOutcome solve_model(const Model& model, bool verbose, Backend backend = Backend::Serial);
+/// see SolveOutcome::status. Throws InputError for bad input (and for `factor_out_of_core` with
+/// the serial backend, which has no out-of-core factor).
+SolveOutcome solve_model(const Model& model, bool verbose, Backend backend = Backend::Serial,
+                         bool factor_out_of_core = false);
 
 /// Mesh quality of a model's mesh (quality/quality_report.hpp): every metric and mesh check, with
 /// the nodes used by point masses, springs, links and supports counted as used, and the beam

@@ -91,6 +91,12 @@ struct ModalOptions {
   /// Models with at most this many equations are solved densely (LAPACK through Eigen's
   /// GeneralizedSelfAdjointEigenSolver on K, M), with the same certificate.
   int dense_max_equations = 0;
+  /// Distributed backend only: MUMPS keeps its factors on disk (out-of-core, ICNTL(22) = 1) in
+  /// $MUMPS_OOC_TMPDIR (else /tmp): the in-core memory of a factorisation falls to its fronts'
+  /// working storage, at the cost of reading the factor from disk (or the page cache) in every
+  /// solve. For bodies whose factor does not fit in the ranks' memory (docs/distributed.md).
+  /// The serial backend has no out-of-core factor and rejects it.
+  bool factor_out_of_core = false;
   /// Testing only (distributed backend): the computed pair with this index (0-based, ascending) is
   /// withheld from the certificate in every attempt, as if the eigensolver had missed it; a test
   /// shows that the Sturm certificate then fails. −1: none.

@@ -21,9 +21,13 @@
 /// (`original_equation`), mass-normalised with the serial sign rule, so that post-processing and
 /// the writers see the same result as after a serial solve.
 ///
-/// Limitations: one shift-invert run (no spectrum slicing: SLEPc's EPSSetInterval would solve a
-/// band slice by slice with sub-communicators; wide bands of hundreds of modes take one large
-/// Krylov basis here); the gathered modes (n × modes) are held on every rank.
+/// Memory: at most one factorisation is alive at a time. Each eigensolve's EPS (its Krylov basis
+/// of ncv ≤ ModalOptions::max_basis_gb / (8n) columns over all ranks, its copy of K − σM and its
+/// factor) is destroyed once its pairs and their shift-invert residuals are taken, before the
+/// certificate's counts and the checks; a retry after a Sturm mismatch factorises again.
+///
+/// Limitations: spectrum slicing (SLEPc's EPSSetInterval) is built but its pairs miss the
+/// acceptance limit (docs/distributed.md); the gathered modes (n × modes) are held on every rank.
 #include <petscmat.h>
 
 #include <carbody/core/modal_request.hpp>
@@ -74,7 +78,8 @@ void scatter_local(const Eigen::Ref<const Eigen::VectorXd>& full, Vec x,
                    const std::vector<int>& original_equation);
 
 /// The Sturm count ν(K − sM) of the distributed pencil (collective): the negative pivots of the
-/// distributed MUMPS LDLᵀ.
-SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double shift_omega2);
+/// distributed MUMPS LDLᵀ (`out_of_core`: its factors on disk, ModalOptions::factor_out_of_core).
+SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double shift_omega2,
+                                         bool out_of_core = false);
 
 }  // namespace carbody
