@@ -148,7 +148,8 @@ ComputedPairs merged(ComputedPairs& a, ComputedPairs& b) {
     set->values = EigenPairs{};
     set->shift_invert_residual.resize(0);
   }
-  std::sort(all.begin(), all.end(), [](const Pair& x, const Pair& y) { return x.omega2 < y.omega2; });
+  std::sort(all.begin(), all.end(),
+            [](const Pair& x, const Pair& y) { return x.omega2 < y.omega2; });
   ComputedPairs result;
   const auto count = static_cast<Index>(all.size());
   result.values.omega2.resize(count);
@@ -307,15 +308,15 @@ void create_eps(const DistributedPencil& pencil, double sigma, const EpsSetup& s
   use_mumps_cholesky(ksp);
   // The ST's factor exists only once the EPS is set up: its MUMPS controls go through the
   // options database (prefix st_).
-  check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_22", setup.out_of_core ? "1" : "0"),
-              "PetscOptionsSetValue");
+  check_petsc(
+      PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_22", setup.out_of_core ? "1" : "0"),
+      "PetscOptionsSetValue");
   if (setup.sliced) {
     // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
     check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
                 "PetscOptionsSetValue");
     check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_ALL), "EPSSetWhichEigenpairs");
-    check_petsc(EPSSetInterval(eps.get, setup.interval_low, setup.interval_high),
-                "EPSSetInterval");
+    check_petsc(EPSSetInterval(eps.get, setup.interval_low, setup.interval_high), "EPSSetInterval");
     check_petsc(EPSKrylovSchurSetDimensions(eps.get, static_cast<PetscInt>(setup.slice_size),
                                             PETSC_DEFAULT, PETSC_DEFAULT),
                 "EPSKrylovSchurSetDimensions");
@@ -394,7 +395,7 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   const double interval_low = std::isfinite(plan.omega2_low) ? plan.omega2_low : sigma;
 
   const EpsSetup setup{sliced, slice_size, interval_low, plan.omega2_high,
-                        options.factor_out_of_core};
+                       options.factor_out_of_core};
   OwnedEps eps;
   KSP ksp = nullptr;
   try {
@@ -410,8 +411,8 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   // space finds one direction per distinct eigenvalue in exact arithmetic, so the missing copies
   // of a repeated eigenvalue (rigid modes, symmetric pairs) are found in the deflated space.
   ComputedPairs locked, found;
-  long n_solves = 0;               // operator applications of every EPS so far
-  long n_solves_destroyed = 0;     // … of the EPSs already destroyed
+  long n_solves = 0;            // operator applications of every EPS so far
+  long n_solves_destroyed = 0;  // … of the EPSs already destroyed
   bool last_run_converged = true;
   // The N lowest: a first run at the trial shift, to a loose tolerance, estimates the band of the
   // wanted modes; the shift is then refined as in the serial solver (shift_for_lowest).
@@ -426,10 +427,11 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
     const Index need = std::max({plan.wanted - n_locked, certifier.missing, Index{1}});
     const Index margin = std::max(need / 10, Index{4}) << (attempt - 1);
     const Index nev = std::min(need + margin, n - n_locked);
-    // ARPACK's ncv ≥ 2 nev, within the basis budget (as the serial block basis), not below nev + 16.
+    // ARPACK's ncv ≥ 2 nev, within the basis budget (as the serial block basis), not below nev
+    // + 16.
     const auto budget = static_cast<Index>(options.max_basis_gb / column_gb);
-    const Index ncv = std::min(std::max(std::min(std::max(2 * nev + 1, nev + 20), budget), nev + 16),
-                               n - n_locked);
+    const Index ncv = std::min(
+        std::max(std::min(std::max(2 * nev + 1, nev + 20), budget), nev + 16), n - n_locked);
     result.n_requested = static_cast<int>(nev);
     log("attempt ", attempt, estimating ? " (estimate)" : "", ": nev=", nev, ", ncv=", ncv,
         ", sigma=", sigma, ", ", n_locked, " locked");

@@ -31,7 +31,8 @@ struct SolveOptions {
   std::optional<int> max_modes;
   bool quiet = false;  ///< no progress on stderr, no table on stdout
   Backend backend = Backend::Serial;
-  /// --out-of-core (slepc only): MUMPS keeps its factors on disk (ModalOptions::factor_out_of_core).
+  /// --out-of-core (slepc only): MUMPS keeps its factors on disk
+  /// (ModalOptions::factor_out_of_core).
   bool factor_out_of_core = false;
   std::string units =
       "SI";  ///< unit system of a .inp/.bdf deck: SI, mm-t-s or in-lbf-s (deck_common.hpp)
