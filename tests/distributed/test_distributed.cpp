@@ -137,6 +137,20 @@ TEST(Distributed, DefaultCoachAsSerial) {
                     solve_model(model, false, Backend::Slepc));
 }
 
+TEST(Distributed, OutOfCoreFactorGivesTheSameModesInLessMemory) {
+  const Model model = bundled("meshes/icf_coach/coach.yaml");
+  const SolveOutcome serial = solve_model(model, false, Backend::Serial);
+  const SolveOutcome on_disk = solve_model(model, false, Backend::Slepc, true);
+  expect_same_modes(serial, on_disk);
+  // MUMPS' in-core memory of the out-of-core factorisation (INFO(16)) is below its in-core
+  // estimate (INFO(15)) on every rank: the factors went to disk.
+  ASSERT_EQ(static_cast<int>(on_disk.modal.factor_per_rank.size()), PetscSession::size());
+  for (const auto& rank : on_disk.modal.factor_per_rank)
+    EXPECT_LT(rank.used_mb, 0.8 * rank.estimated_mb);
+  // The serial backend has no out-of-core factor: an input error, not a silent in-core solve.
+  EXPECT_THROW(solve_model(model, false, Backend::Serial, true), InputError);
+}
+
 TEST(Distributed, SturmCountsEqualTheSerialCounts) {
   const Model model = supported_shell_box();
   const DofMap dofs(model, active_dofs(model));
