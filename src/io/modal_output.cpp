@@ -117,12 +117,15 @@ nlohmann::json summary_json(const SolveOutcome& o) {
     json ranks = json::array();
     double total_rss = 0.0, total_factor = 0.0;
     for (std::size_t r = 0; r < o.ranks.size(); ++r) {
+      json rank_timings = json::object();
+      for (const auto& [phase, seconds] : o.ranks[r].timings) rank_timings[phase] = seconds;
       ranks.push_back({{"rank", r},
                        {"rows", o.ranks[r].rows},
                        {"factor_entries", o.ranks[r].factor.entries},
                        {"factor_estimated_mb", o.ranks[r].factor.estimated_mb},
                        {"factor_used_mb", o.ranks[r].factor.used_mb},
-                       {"peak_rss_gb", o.ranks[r].peak_rss_gb}});
+                       {"peak_rss_gb", o.ranks[r].peak_rss_gb},
+                       {"timings", rank_timings}});
       total_rss += o.ranks[r].peak_rss_gb;
       total_factor += o.ranks[r].factor.entries;
     }

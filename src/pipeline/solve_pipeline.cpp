@@ -175,10 +175,19 @@ void solve_distributed(const Model& model, const DofMap& dofs, bool verbose,
   const double peak = peak_rss_gb();
   std::vector<double> peaks(static_cast<std::size_t>(partition.n_ranks), 0.0);
   MPI_Allgather(&peak, 1, MPI_DOUBLE, peaks.data(), 1, MPI_DOUBLE, PETSC_COMM_WORLD);
+  // Every rank has run the same phases, in the same order: their seconds, gathered.
+  const int n_phases = static_cast<int>(outcome.timings.size());
+  std::vector<double> seconds, all_seconds(static_cast<std::size_t>(n_phases * partition.n_ranks));
+  for (const auto& phase : outcome.timings) seconds.push_back(phase.second);
+  MPI_Allgather(seconds.data(), n_phases, MPI_DOUBLE, all_seconds.data(), n_phases, MPI_DOUBLE,
+                PETSC_COMM_WORLD);
   for (int r = 0; r < partition.n_ranks; ++r) {
     RankUsage usage;
     usage.rows = partition.first_row[r + 1] - partition.first_row[r];
     usage.peak_rss_gb = peaks[static_cast<std::size_t>(r)];
+    for (int k = 0; k < n_phases; ++k)
+      usage.timings.emplace_back(outcome.timings[static_cast<std::size_t>(k)].first,
+                                 all_seconds[static_cast<std::size_t>(r * n_phases + k)]);
     if (static_cast<int>(outcome.modal.factor_per_rank.size()) == partition.n_ranks)
       usage.factor = outcome.modal.factor_per_rank[static_cast<std::size_t>(r)];
     outcome.ranks.push_back(usage);

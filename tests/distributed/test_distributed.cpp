@@ -133,8 +133,21 @@ TEST(Distributed, UnderframeWithRbe3SpringAndMassAsSerial) {
 
 TEST(Distributed, DefaultCoachAsSerial) {
   const Model model = bundled("meshes/icf_coach/coach.yaml");
-  expect_same_modes(solve_model(model, false, Backend::Serial),
-                    solve_model(model, false, Backend::Slepc));
+  const SolveOutcome distributed = solve_model(model, false, Backend::Slepc);
+  expect_same_modes(solve_model(model, false, Backend::Serial), distributed);
+  // Every rank's rows, factor and own phase times, for summary.json's `ranks`.
+  ASSERT_EQ(static_cast<int>(distributed.ranks.size()), PetscSession::size());
+  long rows = 0;
+  for (const RankUsage& rank : distributed.ranks) {
+    rows += rank.rows;
+    EXPECT_GT(rank.factor.entries, 0.0);
+    ASSERT_FALSE(rank.timings.empty());
+    double krylov = 0.0;
+    for (const auto& [phase, seconds] : rank.timings)
+      if (phase == "lanczos") krylov = seconds;
+    EXPECT_GT(krylov, 0.0);
+  }
+  EXPECT_EQ(rows, distributed.n_equations);
 }
 
 TEST(Distributed, OutOfCoreFactorGivesTheSameModesInLessMemory) {

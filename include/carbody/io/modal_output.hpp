@@ -19,6 +19,9 @@ struct RankUsage {
   long rows = 0;                   ///< equations (PETSc rows) the rank owns
   ModalResult::RankFactor factor;  ///< the eigensolver's MUMPS factor on the rank
   double peak_rss_gb = 0.0;        ///< the rank's peak resident memory
+  /// The rank's own phases [s] up to the end of post-processing (SolveOutcome::timings' names;
+  /// the output is rank 0's).
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 /// Everything a solve produced, for the writers.
