@@ -2,14 +2,15 @@
 """CalculiX decks (S8R, quadratic 8-node shells) for converged references of two peer-deck plates
 whose published frequencies are another program's coarse-mesh result:
 
-  polygon SIZE   quarter of the clamped regular 12-gon of circumradius 3.5 (t = 0.125, E = 30e6,
+  polygon SIZE [SIDES]   quarter of the clamped regular 12-gon of circumradius 3.5 (t = 0.125, E = 30e6,
                  nu = 0.3, rho = 0.3 x 2.59e-3): the plate that vega_fixed_circular_plate's
                  one-element-wide 30-degree sector actually meshes (its grids are on the circle,
                  its element edges are chords). Symmetry on x = 0 and y = 0, all six DOFs fixed
                  on the straight outer edges; meshed by the gmsh CLI (Frontal-Delaunay, Blossom
                  recombination) with target edge length SIZE. The quarter's modes are the 12-gon's
                  modes symmetric about both axes; the axisymmetric-like (0, 1) and (0, 2) modes are
-                 the 1st and the 3rd.
+                 the 1st and the 3rd. SIDES (default 3) polygon sides per quarter: 24 gives a
+                 96-gon, a check of the set-up against the circle.
   free-plate NX NY   the pyn_plate_py_freefree plate 2 x 1 x 0.125 in, E = 2.9e7, nu = 0.32,
                  rho = 7.3315e-4, free; NX x NY S8R on a regular grid; modes 7-10 elastic.
 
@@ -103,7 +104,8 @@ def free_plate(nx, ny):
 
 def main():
     if len(sys.argv) >= 3 and sys.argv[1] == "polygon":
-        print("\n".join(polygon(float(sys.argv[2]))))
+        sides = int(sys.argv[3]) if len(sys.argv) >= 4 else 3
+        print("\n".join(polygon(float(sys.argv[2]), sides)))
     elif len(sys.argv) >= 4 and sys.argv[1] == "free-plate":
         print("\n".join(free_plate(int(sys.argv[2]), int(sys.argv[3]))))
     else:
