@@ -111,20 +111,12 @@ inline int entry_index(const SparseMatrix& A, int row, int column) {
   return static_cast<int>(it - A.innerIndexPtr());
 }
 
-/// Removes the entries of the mass matrix that are zero up to roundoff, |m_ij| ≤ 1e-13·√(m_ii m_jj)
-/// (the diagonal always stays), and shrinks the storage to the entries kept. M is assembled on
-/// the pattern of K, but a shell node pair couples only like translations (m·I, whatever the
-/// rotation to global axes) and the three rotations: 12 of the 36 entries of a 6×6 block are
-/// non-zero, the others are exact zeros or the roundoff of Rᵀ(mI)R. Keeping only the real
-/// entries cuts M's memory and the cost of every M product of the eigensolver by about 2/3 on
-/// a shell model (a lumped M becomes diagonal). The dropped values are below 1e-13 of the
-/// diagonal scale: the eigenvalues move by less than that relative amount.
+/// Removes the entries of the mass matrix that are zero up to roundoff (is_roundoff_mass_entry;
+/// the diagonal always stays) and shrinks the storage to the entries kept.
 void drop_roundoff_entries(SparseMatrix& M) {
-  constexpr double kRoundoff = 1e-13;
   const Eigen::VectorXd diagonal = M.diagonal();
   M.prune([&](const Eigen::Index& row, const Eigen::Index& col, const double& value) {
-    if (row == col) return true;
-    return std::abs(value) > kRoundoff * std::sqrt(std::abs(diagonal[row] * diagonal[col]));
+    return row == col || !is_roundoff_mass_entry(value, diagonal[row], diagonal[col]);
   });
   shrink_to_fit(M);  // prune() keeps the old capacity
 }

@@ -2,6 +2,7 @@
 #include <petscmat.h>
 
 #include <algorithm>
+#include <carbody/assembly/assembler.hpp>
 #include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/rigid_offset.hpp>
@@ -113,13 +114,52 @@ int apply_mass_floor(const DofMap& dofs, const EquationPartition& partition, Loc
   return n_floor;
 }
 
-Mat create_matrix(const LocalRows& rows, int n, const std::vector<PetscScalar>& values) {
+/// M's rows without its roundoff entries (is_roundoff_mass_entry, the serial assembler's rule;
+/// the diagonal stays): a pattern that is a subset of K's. `rows.m_values` is released.
+struct MassRows {
+  std::vector<PetscInt> row_start, columns;
+  std::vector<PetscScalar> values;
+};
+MassRows without_roundoff(const EquationPartition& partition, LocalRows& rows) {
+  // The diagonal of every row, all ranks' (the columns of the owned rows reach other ranks').
+  const int n_ranks = static_cast<int>(partition.first_row.size()) - 1;
+  std::vector<int> counts(static_cast<std::size_t>(n_ranks)), offsets(counts.size());
+  for (int r = 0; r < n_ranks; ++r) {
+    offsets[r] = partition.first_row[r];
+    counts[r] = partition.first_row[r + 1] - partition.first_row[r];
+  }
+  std::vector<double> own(static_cast<std::size_t>(rows.n_rows()));
+  for (int i = 0; i < rows.n_rows(); ++i)
+    own[i] = rows.m_values[rows.entry(rows.first + i, rows.first + i)];
+  std::vector<double> diagonal(static_cast<std::size_t>(partition.first_row.back()));
+  MPI_Allgatherv(own.data(), rows.n_rows(), MPI_DOUBLE, diagonal.data(), counts.data(),
+                 offsets.data(), MPI_DOUBLE, PETSC_COMM_WORLD);
+  MassRows mass;
+  mass.row_start.assign(static_cast<std::size_t>(rows.n_rows()) + 1, 0);
+  for (int i = 0; i < rows.n_rows(); ++i) {
+    const int row = rows.first + i;
+    for (PetscInt k = rows.row_start[i]; k < rows.row_start[i + 1]; ++k) {
+      const PetscInt column = rows.columns[k];
+      const double value = rows.m_values[k];
+      if (column == row || !is_roundoff_mass_entry(value, diagonal[row], diagonal[column])) {
+        mass.columns.push_back(column);
+        mass.values.push_back(value);
+      }
+    }
+    mass.row_start[i + 1] = static_cast<PetscInt>(mass.columns.size());
+  }
+  std::vector<PetscScalar>().swap(rows.m_values);
+  return mass;
+}
+
+/// An MPISBAIJ matrix (block size 1) from this rank's upper-triangle CSR rows.
+Mat create_matrix(int n_rows, int n, const std::vector<PetscInt>& row_start,
+                  const std::vector<PetscInt>& columns, const std::vector<PetscScalar>& values) {
   Mat A = nullptr;
   check_petsc(MatCreate(PETSC_COMM_WORLD, &A), "MatCreate");
-  check_petsc(MatSetSizes(A, rows.n_rows(), rows.n_rows(), n, n), "MatSetSizes");
+  check_petsc(MatSetSizes(A, n_rows, n_rows, n, n), "MatSetSizes");
   check_petsc(MatSetType(A, MATMPISBAIJ), "MatSetType");
-  check_petsc(MatMPISBAIJSetPreallocationCSR(A, 1, rows.row_start.data(), rows.columns.data(),
-                                             values.data()),
+  check_petsc(MatMPISBAIJSetPreallocationCSR(A, 1, row_start.data(), columns.data(), values.data()),
               "MatMPISBAIJSetPreallocationCSR");
   check_petsc(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
   return A;
@@ -211,9 +251,10 @@ void assemble_distributed(const Model& model, const DofMap& dofs, MassScheme mas
 
   const int n = dofs.n_equations();
   system.pencil.original_equation = partition.original_equation;
-  system.pencil.K = create_matrix(rows, n, rows.k_values);
+  system.pencil.K = create_matrix(rows.n_rows(), n, rows.row_start, rows.columns, rows.k_values);
   std::vector<PetscScalar>().swap(rows.k_values);
-  system.pencil.M = create_matrix(rows, n, rows.m_values);
+  const MassRows mass = without_roundoff(partition, rows);
+  system.pencil.M = create_matrix(rows.n_rows(), n, mass.row_start, mass.columns, mass.values);
 }
 
 Eigen::MatrixXd DistributedOperator::apply(const Eigen::Ref<const Eigen::MatrixXd>& X) const {

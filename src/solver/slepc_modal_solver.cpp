@@ -265,7 +265,7 @@ struct ShiftedFactor {
   ShiftedFactor(const DistributedPencil& pencil, double shift_omega2, bool count,
                 bool out_of_core) {
     check_petsc(MatDuplicate(pencil.K, MAT_COPY_VALUES, &shifted.get), "MatDuplicate");
-    check_petsc(MatAXPY(shifted.get, -shift_omega2, pencil.M, SAME_NONZERO_PATTERN), "MatAXPY");
+    check_petsc(MatAXPY(shifted.get, -shift_omega2, pencil.M, SUBSET_NONZERO_PATTERN), "MatAXPY");
     check_petsc(KSPCreate(PETSC_COMM_WORLD, &ksp.get), "KSPCreate");
     check_petsc(KSPSetOperators(ksp.get, shifted.get, shifted.get), "KSPSetOperators");
     use_mumps_cholesky(ksp.get);
@@ -303,7 +303,11 @@ void create_eps(const DistributedPencil& pencil, double sigma, const EpsSetup& s
   ST st = nullptr;
   check_petsc(EPSGetST(eps.get, &st), "EPSGetST");
   check_petsc(STSetType(st, STSINVERT), "STSetType");
-  check_petsc(STSetMatStructure(st, SAME_NONZERO_PATTERN), "STSetMatStructure");
+  // M's pattern is a subset of K's (the roundoff entries dropped). K − σM is formed in K itself
+  // and K restored after each solve (ST_MATMODE_INPLACE: no copy of K; K comes back up to
+  // roundoff, ~1e-16 relative).
+  check_petsc(STSetMatStructure(st, SUBSET_NONZERO_PATTERN), "STSetMatStructure");
+  check_petsc(STSetMatMode(st, ST_MATMODE_INPLACE), "STSetMatMode");
   check_petsc(STGetKSP(st, &ksp), "STGetKSP");
   use_mumps_cholesky(ksp);
   // The ST's factor exists only once the EPS is set up: its MUMPS controls go through the
@@ -454,7 +458,9 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       check_petsc(KSPGetTotalIterations(ksp, &solves), "KSPGetTotalIterations");
       n_solves = n_solves_destroyed + solves;
       if (!estimating && !sliced) {
-        // Checked against this run's factor, which is freed below.
+        // Checked against this run's factor, which is freed below. K has been restored
+        // (ST_MATMODE_INPLACE): the factor of K − σM is kept as it is, not recomputed from K.
+        check_petsc(KSPSetReusePreconditioner(ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
         computed.shift_invert_residual = shift_invert_residuals(ksp, pencil.M, computed, sigma);
         result.factor_per_rank = factor_per_rank(ksp);
       }

@@ -14,6 +14,7 @@
 /// which moves its (physically infinite) frequency far above any band; the count is reported.
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/model/model.hpp>
+#include <cmath>
 
 namespace carbody {
 
@@ -25,6 +26,17 @@ struct AssembledSystem {
   Mat6 rigid_body_mass = Mat6::Zero();
   int n_mass_floor_dofs = 0;  ///< equations that received the massless-DOF mass
 };
+
+/// The mass entries both assemblers (serial, distributed) drop as roundoff: an off-diagonal
+/// |m_ij| ≤ 1e-13·√(m_ii m_jj). A shell node pair couples only like translations and the three
+/// rotations: 12 of the 36 entries of a 6×6 block are real, the others exact zeros or the
+/// roundoff of Rᵀ(mI)R; dropping them cuts M's memory and the cost of every M product by about
+/// 2/3 on a shell model (a lumped M becomes diagonal) and moves the eigenvalues by less than 1e-13
+/// relative.
+inline bool is_roundoff_mass_entry(double m_ij, double m_ii, double m_jj) {
+  constexpr double kRoundoff = 1e-13;
+  return std::abs(m_ij) <= kRoundoff * std::sqrt(std::abs(m_ii * m_jj));
+}
 
 /// The nodes owning the equations an element on `nodes` (n of them) touches, through the DofMap's
 /// terms (a dependent DOF couples its masters' nodes): sorted, unique, into `owners`.
