@@ -139,8 +139,8 @@ void solve_serial(const Model& model, const DofMap& dofs, bool verbose, Stopwatc
 #ifdef CARBODY_HAVE_PETSC
 /// The same over the MPI ranks (distributed/distributed_system.hpp, solver/slepc_modal_solver.hpp);
 /// progress on rank 0 only.
-void solve_distributed(const Model& model, const DofMap& dofs, bool verbose, Stopwatch& clock,
-                       SolveOutcome& outcome) {
+void solve_distributed(const Model& model, const DofMap& dofs, bool verbose,
+                       bool factor_out_of_core, Stopwatch& clock, SolveOutcome& outcome) {
   CARBODY_REQUIRE(PetscSession::active(),
                   "--backend slepc: PETSc is not initialised (the CLI starts it for this backend)");
   const bool log = verbose && PetscSession::rank() == 0;
@@ -159,6 +159,7 @@ void solve_distributed(const Model& model, const DofMap& dofs, bool verbose, Sto
   ModalOptions options;
   options.shift_fraction = model.analysis.shift_fraction;
   options.verbose = log;
+  options.factor_out_of_core = factor_out_of_core;
   // One shift: SLEPc's spectrum slicing (ModalOptions::allow_slicing) certifies its bands, but its
   // pairs miss the shift-invert residual limit (docs/distributed.md, Limitations).
   options.allow_slicing = false;
@@ -172,10 +173,19 @@ void solve_distributed(const Model& model, const DofMap& dofs, bool verbose, Sto
   const double peak = peak_rss_gb();
   std::vector<double> peaks(static_cast<std::size_t>(partition.n_ranks), 0.0);
   MPI_Allgather(&peak, 1, MPI_DOUBLE, peaks.data(), 1, MPI_DOUBLE, PETSC_COMM_WORLD);
+  // Every rank has run the same phases, in the same order: their seconds, gathered.
+  const int n_phases = static_cast<int>(outcome.timings.size());
+  std::vector<double> seconds, all_seconds(static_cast<std::size_t>(n_phases * partition.n_ranks));
+  for (const auto& phase : outcome.timings) seconds.push_back(phase.second);
+  MPI_Allgather(seconds.data(), n_phases, MPI_DOUBLE, all_seconds.data(), n_phases, MPI_DOUBLE,
+                PETSC_COMM_WORLD);
   for (int r = 0; r < partition.n_ranks; ++r) {
     RankUsage usage;
     usage.rows = partition.first_row[r + 1] - partition.first_row[r];
     usage.peak_rss_gb = peaks[static_cast<std::size_t>(r)];
+    for (int k = 0; k < n_phases; ++k)
+      usage.timings.emplace_back(outcome.timings[static_cast<std::size_t>(k)].first,
+                                 all_seconds[static_cast<std::size_t>(r * n_phases + k)]);
     if (static_cast<int>(outcome.modal.factor_per_rank.size()) == partition.n_ranks)
       usage.factor = outcome.modal.factor_per_rank[static_cast<std::size_t>(r)];
     outcome.ranks.push_back(usage);
@@ -193,7 +203,11 @@ bool have_distributed_backend() {
 #endif
 }
 
-SolveOutcome solve_model(const Model& model, bool verbose, Backend backend) {
+SolveOutcome solve_model(const Model& model, bool verbose, Backend backend,
+                         bool factor_out_of_core) {
+  CARBODY_REQUIRE(!factor_out_of_core || backend == Backend::Slepc,
+                  "--out-of-core: only the distributed backend has an out-of-core factor (use "
+                  "--backend slepc)");
   SolveOutcome outcome;
   Stopwatch clock;
   outcome.model_file = model.source;
@@ -222,7 +236,7 @@ SolveOutcome solve_model(const Model& model, bool verbose, Backend backend) {
   }
   if (backend == Backend::Slepc) {
 #ifdef CARBODY_HAVE_PETSC
-    solve_distributed(model, dofs, verbose, clock, outcome);
+    solve_distributed(model, dofs, verbose, factor_out_of_core, clock, outcome);
 #else
     CARBODY_REQUIRE(false,
                     "--backend slepc: this build has no distributed backend (configure "
@@ -347,7 +361,7 @@ int run_solve(const SolveOptions& options) {
   }
   const double quality_seconds = clock.lap();
 
-  SolveOutcome outcome = solve_model(model, verbose, options.backend);
+  SolveOutcome outcome = solve_model(model, verbose, options.backend, options.factor_out_of_core);
   outcome.timings.insert(outcome.timings.begin(), {"quality", quality_seconds});
   outcome.timings.insert(outcome.timings.begin(), {"read", read_seconds});
   clock.lap();

@@ -33,6 +33,11 @@ void configure_mumps_for_inertia(PC pc) {
   check_petsc(MatMumpsSetIcntl(factor, 13, 1), "MatMumpsSetIcntl(13)");
 }
 
+/// ICNTL(22) = 1: MUMPS writes the factors to disk (ModalOptions::factor_out_of_core).
+void configure_mumps_out_of_core(Mat factor, bool out_of_core) {
+  check_petsc(MatMumpsSetIcntl(factor, 22, out_of_core ? 1 : 0), "MatMumpsSetIcntl(22)");
+}
+
 /// KSPPREONLY + PCCHOLESKY with MUMPS: one application of the factor per solve.
 void use_mumps_cholesky(KSP ksp) {
   check_petsc(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
@@ -50,6 +55,7 @@ struct Owned {
   Owned(const Owned&) = delete;
   Owned& operator=(const Owned&) = delete;
   ~Owned() { Destroy(&get); }
+  void reset() { Destroy(&get); }  ///< destroys the object now (get becomes null)
 };
 using OwnedMat = Owned<Mat, MatDestroy>;
 using OwnedVec = Owned<Vec, VecDestroy>;
@@ -78,10 +84,26 @@ struct OwnedVecs {
   }
 };
 
-/// Computed pairs: eigenvalues ascending, each with its distributed eigenvector (owned).
+/// Computed pairs: eigenvalues ascending, each with its distributed eigenvector (owned) and, once
+/// checked against the factor it was computed with, its shift-invert residual.
 struct ComputedPairs {
   EigenPairs values;
   OwnedVecs vectors;
+  Eigen::VectorXd shift_invert_residual;  ///< ρ per pair (shift_invert_residuals); empty before
+  /// Removes pair k (its vector destroyed).
+  void erase(Index k) {
+    const auto at = static_cast<std::size_t>(k);
+    VecDestroy(&vectors.v[at]);
+    vectors.v.erase(vectors.v.begin() + static_cast<std::ptrdiff_t>(at));
+    auto without = [k](const Eigen::VectorXd& x) {
+      if (x.size() == 0) return x;
+      Eigen::VectorXd y(x.size() - 1);
+      y << x.head(k), x.tail(x.size() - 1 - k);
+      return y;
+    };
+    values.omega2 = without(values.omega2);
+    shift_invert_residual = without(shift_invert_residual);
+  }
 };
 
 /// The converged pairs of the EPS's last solve, ascending.
@@ -107,23 +129,65 @@ ComputedPairs converged_pairs(EPS eps, Vec like) {
   return pairs;
 }
 
-/// The union of two sets of pairs, ascending (both are moved from).
+/// The union of two sets of pairs, ascending (both are moved from; their residuals, where both
+/// have them, go with the pairs).
 ComputedPairs merged(ComputedPairs& a, ComputedPairs& b) {
-  std::vector<std::pair<double, Vec>> all;
+  struct Pair {
+    double omega2;
+    Vec vector;
+    double residual;
+  };
+  std::vector<Pair> all;
+  const bool checked = a.shift_invert_residual.size() == a.values.size() &&
+                       b.shift_invert_residual.size() == b.values.size();
   for (ComputedPairs* set : {&a, &b}) {
     for (Index k = 0; k < set->values.size(); ++k)
-      all.emplace_back(set->values.omega2[k], set->vectors.v[static_cast<std::size_t>(k)]);
+      all.push_back({set->values.omega2[k], set->vectors.v[static_cast<std::size_t>(k)],
+                     checked ? set->shift_invert_residual[k] : 0.0});
     set->vectors.v.clear();
     set->values = EigenPairs{};
+    set->shift_invert_residual.resize(0);
   }
-  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(all.begin(), all.end(),
+            [](const Pair& x, const Pair& y) { return x.omega2 < y.omega2; });
   ComputedPairs result;
-  result.values.omega2.resize(static_cast<Index>(all.size()));
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    result.values.omega2[static_cast<Index>(k)] = all[k].first;
-    result.vectors.v.push_back(all[k].second);
+  const auto count = static_cast<Index>(all.size());
+  result.values.omega2.resize(count);
+  if (checked) result.shift_invert_residual.resize(count);
+  for (Index k = 0; k < count; ++k) {
+    const Pair& pair = all[static_cast<std::size_t>(k)];
+    result.values.omega2[k] = pair.omega2;
+    result.vectors.v.push_back(pair.vector);
+    if (checked) result.shift_invert_residual[k] = pair.residual;
   }
   return result;
+}
+
+/// ρ_j = ‖Cφ_j − θ_jφ_j‖_M / (|θ_j| ‖φ_j‖_M), C = (K − σM)⁻¹M, θ_j = 1/(ω²_j − σ), of every pair,
+/// with the factor of K − σM behind `ksp` (the acceptance test of modal_pairs.hpp, in parallel).
+Eigen::VectorXd shift_invert_residuals(KSP ksp, Mat M, const ComputedPairs& pairs, double sigma) {
+  const Index count = pairs.values.size();
+  Eigen::VectorXd rho(count);
+  if (count == 0) return rho;
+  OwnedVec M_phi, work, M_work;
+  check_petsc(VecDuplicate(pairs.vectors.v[0], &M_phi.get), "VecDuplicate");
+  check_petsc(VecDuplicate(M_phi.get, &work.get), "VecDuplicate");
+  check_petsc(VecDuplicate(M_phi.get, &M_work.get), "VecDuplicate");
+  for (Index j = 0; j < count; ++j) {
+    Vec phi = pairs.vectors.v[static_cast<std::size_t>(j)];
+    check_petsc(MatMult(M, phi, M_phi.get), "MatMult");
+    PetscScalar mass = 0.0, residual_mass = 0.0;
+    check_petsc(VecDot(phi, M_phi.get, &mass), "VecDot");
+    check_petsc(KSPSolve(ksp, M_phi.get, work.get), "KSPSolve");
+    const double theta = 1.0 / (pairs.values.omega2[j] - sigma);
+    check_petsc(VecAXPY(work.get, -theta, phi), "VecAXPY");
+    check_petsc(MatMult(M, work.get, M_work.get), "MatMult");
+    check_petsc(VecDot(work.get, M_work.get, &residual_mass), "VecDot");
+    const double norm = std::sqrt(std::max(PetscRealPart(mass), 0.0));
+    rho[j] = std::sqrt(std::max(PetscRealPart(residual_mass), 0.0)) /
+             (std::abs(theta) * (norm > 0.0 ? norm : 1.0));
+  }
+  return rho;
 }
 
 /// MUMPS INFO(9) (factor entries; negative: millions), INFO(15) and INFO(16) (estimated and
@@ -198,9 +262,10 @@ struct ShiftedFactor {
   OwnedKsp ksp;
   Mat factor = nullptr;
   /// Factorises; `count`: with MUMPS' null-pivot detection (ICNTL(24)) for a Sturm count.
-  ShiftedFactor(const DistributedPencil& pencil, double shift_omega2, bool count) {
+  ShiftedFactor(const DistributedPencil& pencil, double shift_omega2, bool count,
+                bool out_of_core) {
     check_petsc(MatDuplicate(pencil.K, MAT_COPY_VALUES, &shifted.get), "MatDuplicate");
-    check_petsc(MatAXPY(shifted.get, -shift_omega2, pencil.M, SAME_NONZERO_PATTERN), "MatAXPY");
+    check_petsc(MatAXPY(shifted.get, -shift_omega2, pencil.M, SUBSET_NONZERO_PATTERN), "MatAXPY");
     check_petsc(KSPCreate(PETSC_COMM_WORLD, &ksp.get), "KSPCreate");
     check_petsc(KSPSetOperators(ksp.get, shifted.get, shifted.get), "KSPSetOperators");
     use_mumps_cholesky(ksp.get);
@@ -209,16 +274,71 @@ struct ShiftedFactor {
     configure_mumps_for_inertia(pc);
     check_petsc(PCFactorGetMatrix(pc, &factor), "PCFactorGetMatrix");
     if (count) check_petsc(MatMumpsSetIcntl(factor, 24, 1), "MatMumpsSetIcntl(24)");
+    configure_mumps_out_of_core(factor, out_of_core);
     check_petsc(KSPSetUp(ksp.get), "KSPSetUp (MUMPS factorisation)");
   }
 };
 
 }  // namespace
 
-SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double shift_omega2) {
+namespace {
+
+/// How the eigensolve is set up: one shift σ, or spectrum slicing over [low, high] in slices of
+/// slice_size modes; the factors in-core or out-of-core.
+struct EpsSetup {
+  bool sliced = false;
+  Index slice_size = 0;
+  double interval_low = 0.0, interval_high = 0.0;  ///< [rad²/s²], slicing only
+  bool out_of_core = false;
+};
+
+/// A Krylov–Schur EPS for K φ = ω² M φ with shift-and-invert at σ on the distributed MUMPS
+/// Cholesky (slepc_modal_solver.hpp); `ksp`: its linear solver.
+void create_eps(const DistributedPencil& pencil, double sigma, const EpsSetup& setup, OwnedEps& eps,
+                KSP& ksp) {
+  check_petsc(EPSCreate(PETSC_COMM_WORLD, &eps.get), "EPSCreate");
+  check_petsc(EPSSetOperators(eps.get, pencil.K, pencil.M), "EPSSetOperators");
+  check_petsc(EPSSetProblemType(eps.get, EPS_GHEP), "EPSSetProblemType");
+  check_petsc(EPSSetType(eps.get, EPSKRYLOVSCHUR), "EPSSetType");
+  ST st = nullptr;
+  check_petsc(EPSGetST(eps.get, &st), "EPSGetST");
+  check_petsc(STSetType(st, STSINVERT), "STSetType");
+  // M's pattern is a subset of K's (the roundoff entries dropped). K − σM is formed in K itself
+  // and K restored after each solve (ST_MATMODE_INPLACE: no copy of K; K comes back up to
+  // roundoff, ~1e-16 relative).
+  check_petsc(STSetMatStructure(st, SUBSET_NONZERO_PATTERN), "STSetMatStructure");
+  check_petsc(STSetMatMode(st, ST_MATMODE_INPLACE), "STSetMatMode");
+  check_petsc(STGetKSP(st, &ksp), "STGetKSP");
+  use_mumps_cholesky(ksp);
+  // The ST's factor exists only once the EPS is set up: its MUMPS controls go through the
+  // options database (prefix st_).
+  check_petsc(
+      PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_22", setup.out_of_core ? "1" : "0"),
+      "PetscOptionsSetValue");
+  if (setup.sliced) {
+    // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
+    check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
+                "PetscOptionsSetValue");
+    check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_ALL), "EPSSetWhichEigenpairs");
+    check_petsc(EPSSetInterval(eps.get, setup.interval_low, setup.interval_high), "EPSSetInterval");
+    check_petsc(EPSKrylovSchurSetDimensions(eps.get, static_cast<PetscInt>(setup.slice_size),
+                                            PETSC_DEFAULT, PETSC_DEFAULT),
+                "EPSKrylovSchurSetDimensions");
+  } else {
+    check_petsc(EPSSetTarget(eps.get, sigma), "EPSSetTarget");
+    check_petsc(EPSSetWhichEigenpairs(eps.get, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
+  }
+  check_petsc(EPSSetPurify(eps.get, PETSC_FALSE), "EPSSetPurify");
+  check_petsc(EPSSetFromOptions(eps.get), "EPSSetFromOptions");
+}
+
+}  // namespace
+
+SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double shift_omega2,
+                                         bool out_of_core) {
   SturmCountResult result;
   try {
-    const ShiftedFactor shifted(pencil, shift_omega2, true);
+    const ShiftedFactor shifted(pencil, shift_omega2, true, out_of_core);
     PetscInt negative = 0, zero = 0, positive = 0;
     check_petsc(MatGetInertia(shifted.factor, &negative, &zero, &positive), "MatGetInertia");
     result.ok = true;
@@ -230,214 +350,6 @@ SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double
   }
   return result;
 }
-
-namespace {
-
-/// Many modes in a counted band (the serial solver's slicing rule): SLEPc's spectrum slicing
-/// (EPSSetInterval: Krylov–Schur slice by slice, each slice's shift factorised by MUMPS, whose
-/// inertia bounds the slice), once; the certificate is the band's as for one shift.
-bool slice_with_slepc(const ModalOptions& options, const BandPlan& plan, bool shift_from_band) {
-  return options.allow_slicing && shift_from_band &&
-         static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size_of(options);
-}
-
-/// `result` with no modes, the status and message given.
-ModalResult without_modes(ModalResult& result, ModalStatus status, const std::string& message) {
-  const Index n = result.modes.rows();
-  result.status = status;
-  result.message = message;
-  result.omega2.resize(0);
-  result.modes.resize(n, 0);
-  return result;
-}
-
-/// One EPSSolve with the `locked` pairs deflated, `nev` wanted in a basis of `ncv` (unless
-/// `sliced`: spectrum slicing has its own dimensions), to `tolerance`; `n_solves` becomes the
-/// operator applications of the KSP so far. Throws NumericalError for a failing call.
-ComputedPairs run_eps(EPS eps, KSP ksp, Vec like, ComputedPairs& locked, bool sliced, Index nev,
-                      Index ncv, double tolerance, int max_iterations, long& n_solves) {
-  const Index n_locked = locked.values.size();
-  if (n_locked > 0)
-    check_petsc(EPSSetDeflationSpace(eps, static_cast<PetscInt>(n_locked), locked.vectors.v.data()),
-                "EPSSetDeflationSpace");
-  if (!sliced) check_petsc(EPSSetDimensions(eps, nev, ncv, PETSC_DEFAULT), "EPSSetDimensions");
-  check_petsc(EPSSetTolerances(eps, tolerance, max_iterations), "EPSSetTolerances");
-  check_petsc(EPSSolve(eps), "EPSSolve");
-  ComputedPairs computed = converged_pairs(eps, like);
-  PetscInt solves = 0;
-  check_petsc(KSPGetTotalIterations(ksp, &solves), "KSPGetTotalIterations");
-  n_solves = solves;
-  return computed;
-}
-
-/// The shift for the N lowest from an estimate run's `pairs` (shift_for_lowest): when it moves,
-/// `sigma` becomes it and the EPS's target; true then.
-bool refine_target(EPS eps, const EigenPairs& pairs, const BandPlan& plan,
-                   const ModalOptions& options, const ProgressLog& log, double& sigma) {
-  const double refined = shift_for_lowest(sigma, pairs.omega2, plan.wanted, options.shift_fraction);
-  if (refined == sigma) return false;
-  log("shift refined from the estimate: sigma ", sigma, " -> ", refined);
-  sigma = refined;
-  check_petsc(EPSSetTarget(eps, sigma), "EPSSetTarget");
-  return true;
-}
-
-/// Testing hook (ModalOptions::withhold_mode_for_testing): drops pair `withheld` of `found`.
-void withhold_for_testing(int withheld, ComputedPairs& found) {
-  if (withheld < 0 || withheld >= static_cast<int>(found.values.size())) return;
-  VecDestroy(&found.vectors.v[static_cast<std::size_t>(withheld)]);
-  found.vectors.v.erase(found.vectors.v.begin() + withheld);
-  Eigen::VectorXd values(found.values.size() - 1);
-  values << found.values.omega2.head(withheld), found.values.omega2.tail(values.size() - withheld);
-  found.values.omega2 = values;
-}
-
-/// The whole band as one slice of the factor at σ.
-ModalSlice band_slice(const ModalResult& result, double sigma, const Certifier& certifier,
-                      Index kept, long n_solves) {
-  ModalSlice slice;
-  slice.shift_omega2 = sigma;
-  slice.lower_omega2 = sigma;
-  slice.upper_omega2 = certifier.certified_shift;
-  slice.sturm_upper = certifier.certified_count;
-  slice.n_modes = static_cast<int>(kept);
-  slice.factorization = "mumps_distributed";
-  slice.n_runs = result.n_attempts;
-  slice.n_requested = result.n_requested;
-  slice.n_solves = n_solves;
-  slice.lanczos_seconds = result.timings.lanczos;
-  return slice;
-}
-
-/// Creates `eps`: Krylov–Schur with shift-invert on a MUMPS Cholesky factor (its KSP in `ksp`): the
-/// target σ, or with `sliced` SLEPc's spectrum slicing of [interval_low, interval_high] in slices
-/// of `slice_size`. Throws NumericalError for a failing PETSc/SLEPc call.
-void configure_eps(EPS& eps, const DistributedPencil& pencil, bool sliced, double sigma,
-                   double interval_low, double interval_high, Index slice_size, KSP& ksp) {
-  check_petsc(EPSCreate(PETSC_COMM_WORLD, &eps), "EPSCreate");
-  check_petsc(EPSSetOperators(eps, pencil.K, pencil.M), "EPSSetOperators");
-  check_petsc(EPSSetProblemType(eps, EPS_GHEP), "EPSSetProblemType");
-  check_petsc(EPSSetType(eps, EPSKRYLOVSCHUR), "EPSSetType");
-  ST st = nullptr;
-  check_petsc(EPSGetST(eps, &st), "EPSGetST");
-  check_petsc(STSetType(st, STSINVERT), "STSetType");
-  check_petsc(STSetMatStructure(st, SAME_NONZERO_PATTERN), "STSetMatStructure");
-  check_petsc(STGetKSP(st, &ksp), "STGetKSP");
-  use_mumps_cholesky(ksp);
-  if (sliced) {
-    // The slices' factors need their inertia in parallel (ICNTL(13) = 1, as the counts).
-    check_petsc(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"),
-                "PetscOptionsSetValue");
-    check_petsc(EPSSetWhichEigenpairs(eps, EPS_ALL), "EPSSetWhichEigenpairs");
-    check_petsc(EPSSetInterval(eps, interval_low, interval_high), "EPSSetInterval");
-    check_petsc(EPSKrylovSchurSetDimensions(eps, static_cast<PetscInt>(slice_size), PETSC_DEFAULT,
-                                            PETSC_DEFAULT),
-                "EPSKrylovSchurSetDimensions");
-  } else {
-    check_petsc(EPSSetTarget(eps, sigma), "EPSSetTarget");
-    check_petsc(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
-  }
-  check_petsc(EPSSetPurify(eps, PETSC_FALSE), "EPSSetPurify");
-  check_petsc(EPSSetFromOptions(eps), "EPSSetFromOptions");
-}
-
-/// max |ΦᵀMΦ − I| of the gathered `modes` against the distributed images M φ_j (`M_modes`).
-double orthogonality_error(const DistributedPencil& pencil, const Eigen::MatrixXd& modes,
-                           std::vector<Vec>& M_modes, Vec phi) {
-  const Index kept = modes.cols();
-  // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
-  // per column (VecMDot of the scattered mode against all M φ_j).
-  double gram_error = 0.0;
-  std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
-  for (Index i = 0; i < kept; ++i) {
-    scatter_local(modes.col(i), phi, pencil.original_equation);
-    if (kept > 0)
-      check_petsc(VecMDot(phi, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
-                  "VecMDot");
-    for (Index j = 0; j < kept; ++j) {
-      const double target = i == j ? 1.0 : 0.0;
-      gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));
-    }
-  }
-  return gram_error;
-}
-
-/// The `kept` lowest pairs of `found`, normalised, their residuals and M-orthogonality measured
-/// in parallel (timings.verification), gathered into result.modes (every rank). The residuals'
-/// operator: the eigensolver's factor at σ (`ksp`), or after slicing (whose factors are at the
-/// slices' interior shifts) a factor of its own at σ < 0. Throws NumericalError for a failing PETSc
-/// call.
-void verify_and_gather(const DistributedPencil& pencil, const ComputedPairs& found, Index kept,
-                       double sigma, bool sliced, KSP ksp, ModalResult& result) {
-  const auto verify_start = Clock::now();
-  result.modes.setZero(static_cast<Index>(pencil.original_equation.size()), kept);
-  result.relative_residual.resize(kept);
-  result.shift_invert_residual.resize(kept);
-  OwnedVec phi, K_phi, M_phi, work;
-  check_petsc(MatCreateVecs(pencil.K, &phi.get, &K_phi.get), "MatCreateVecs");
-  check_petsc(VecDuplicate(phi.get, &M_phi.get), "VecDuplicate");
-  check_petsc(VecDuplicate(phi.get, &work.get), "VecDuplicate");
-  result.omega2 = found.values.omega2.head(kept);
-  std::optional<ShiftedFactor> below_spectrum;
-  if (sliced) {
-    below_spectrum.emplace(pencil, sigma, false);
-    result.factor_per_rank = factor_per_rank(below_spectrum->ksp.get);
-  }
-  KSP residual_ksp = sliced ? below_spectrum->ksp.get : ksp;
-  OwnedVecs M_owned;
-  M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
-  std::vector<Vec>& M_modes = M_owned.v;
-  ModeGatherer gatherer(phi.get, pencil.original_equation);
-  const double shift_scale = std::abs(sigma);
-  for (Index j = 0; j < kept; ++j) {
-    const double value = result.omega2[j];
-    check_petsc(VecCopy(found.vectors.v[static_cast<std::size_t>(j)], phi.get), "VecCopy");
-    check_petsc(MatMult(pencil.M, phi.get, M_phi.get), "MatMult");
-    PetscScalar modal_mass = 0.0;
-    check_petsc(VecDot(phi.get, M_phi.get, &modal_mass), "VecDot");
-    if (PetscRealPart(modal_mass) > 0.0) {
-      const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
-      check_petsc(VecScale(phi.get, scale), "VecScale");
-      check_petsc(VecScale(M_phi.get, scale), "VecScale");
-    }
-    // ρ = ‖Cφ − θφ‖_M / (|θ|‖φ‖_M), C = (K − σM)⁻¹M, θ = 1/(ω² − σ), with the EPS's factor.
-    check_petsc(KSPSolve(residual_ksp, M_phi.get, work.get), "KSPSolve");
-    const double theta = 1.0 / (value - sigma);
-    check_petsc(VecAXPY(work.get, -theta, phi.get), "VecAXPY");
-    check_petsc(MatMult(pencil.M, work.get, K_phi.get),
-                "MatMult");  // K_phi as scratch: M(Cφ − θφ)
-    PetscScalar residual_mass = 0.0;
-    check_petsc(VecDot(work.get, K_phi.get, &residual_mass), "VecDot");
-    result.shift_invert_residual[j] =
-        std::sqrt(std::max(PetscRealPart(residual_mass), 0.0)) / std::abs(theta);
-    // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
-    check_petsc(MatMult(pencil.K, phi.get, K_phi.get), "MatMult");
-    PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
-    check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
-    check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
-    check_petsc(VecWAXPY(work.get, -value, M_phi.get, K_phi.get), "VecWAXPY");
-    check_petsc(VecNorm(work.get, NORM_2, &residual), "VecNorm");
-    const double scale =
-        std::max({static_cast<double>(k_norm), std::abs(value) * m_norm, shift_scale * m_norm});
-    result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
-    check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
-    check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
-    gatherer.gather(phi.get, result.modes.col(j));
-    // Sign rule of mass_normalise on the gathered mode (the same on every rank).
-    const bool flipped = [&] {
-      Eigen::VectorXd copy = result.modes.col(j);
-      orient_mode(result.modes.col(j));
-      return copy.dot(result.modes.col(j)) < 0.0;
-    }();
-    if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
-  }
-  result.max_orthogonality_error = orthogonality_error(pencil, result.modes, M_modes, phi.get);
-  result.max_residual = kept > 0 ? result.relative_residual.maxCoeff() : 0.0;
-  result.max_shift_invert_residual = kept > 0 ? result.shift_invert_residual.maxCoeff() : 0.0;
-  result.timings.verification += seconds_since(verify_start);
-}
-
-}  // namespace
 
 ModalResult solve_modal_distributed(const DistributedPencil& pencil, const ModalRequest& asked,
                                     const ModalOptions& options) {
@@ -454,7 +366,11 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   result.request = request;
   result.modes.resize(n, 0);
   auto finish_empty = [&](ModalStatus status, const std::string& message) {
-    return without_modes(result, status, message);
+    result.status = status;
+    result.message = message;
+    result.omega2.resize(0);
+    result.modes.resize(n, 0);
+    return result;
   };
   BandPlan plan = initial_plan(request);
   result.sturm_shift_omega2 = plan.omega2_high;
@@ -462,7 +378,10 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
       request.source.where, "); n=", n);
 
   const CountFunction counted_sturm = timed_count(
-      [&](double shift) { return distributed_sturm_count(pencil, shift); }, result.timings.sturm);
+      [&](double shift) {
+        return distributed_sturm_count(pencil, shift, options.factor_out_of_core);
+      },
+      result.timings.sturm);
   std::string notes;
   const NoteFunction null_pivot_note = null_pivot_noter(notes);
   if (const auto early = count_before_solve(request, n, options, counted_sturm, null_pivot_note,
@@ -471,14 +390,20 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   const bool shift_from_band = plan.band_counted && !plan.gap;
   double sigma = initial_shift(request, plan, options);
   result.shift_omega2 = sigma;
+  // Many modes in a counted band (the serial solver's slicing rule): SLEPc's spectrum slicing
+  // (EPSSetInterval: Krylov–Schur slice by slice, each slice's shift factorised by MUMPS, whose
+  // inertia bounds the slice), once; the certificate is the band's as for one shift.
   const Index slice_size = slice_size_of(options);
-  const bool sliced = slice_with_slepc(options, plan, shift_from_band);
+  const bool sliced = options.allow_slicing && shift_from_band &&
+                      static_cast<double>(plan.wanted) > kSlicingThreshold * slice_size;
   const double interval_low = std::isfinite(plan.omega2_low) ? plan.omega2_low : sigma;
 
+  const EpsSetup setup{sliced, slice_size, interval_low, plan.omega2_high,
+                       options.factor_out_of_core};
   OwnedEps eps;
   KSP ksp = nullptr;
   try {
-    configure_eps(eps.get, pencil, sliced, sigma, interval_low, plan.omega2_high, slice_size, ksp);
+    create_eps(pencil, sigma, setup, eps, ksp);
   } catch (const NumericalError& error) {
     return finish_empty(ModalStatus::FactorizationFailed, error.what());
   }
@@ -490,7 +415,8 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   // space finds one direction per distinct eigenvalue in exact arithmetic, so the missing copies
   // of a repeated eigenvalue (rigid modes, symmetric pairs) are found in the deflated space.
   ComputedPairs locked, found;
-  long n_solves = 0;
+  long n_solves = 0;            // operator applications of every EPS so far
+  long n_solves_destroyed = 0;  // … of the EPSs already destroyed
   bool last_run_converged = true;
   // The N lowest: a first run at the trial shift, to a loose tolerance, estimates the band of the
   // wanted modes; the shift is then refined as in the serial solver (shift_for_lowest).
@@ -498,22 +424,46 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   constexpr double kEstimateTolerance = 1e-4;
   OwnedVec like;
   check_petsc(MatCreateVecs(pencil.K, &like.get, nullptr), "MatCreateVecs");
+  const double column_gb = 8.0 * static_cast<double>(n) / 1e9;  // one basis column, all ranks
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     result.n_attempts = attempt;
     const Index n_locked = locked.values.size();
     const Index need = std::max({plan.wanted - n_locked, certifier.missing, Index{1}});
     const Index margin = std::max(need / 10, Index{4}) << (attempt - 1);
     const Index nev = std::min(need + margin, n - n_locked);
-    const Index ncv = std::min(std::max(2 * nev + 1, nev + 20), n - n_locked);
+    // ARPACK's ncv ≥ 2 nev, within the basis budget (as the serial block basis), not below nev
+    // + 16.
+    const auto budget = static_cast<Index>(options.max_basis_gb / column_gb);
+    const Index ncv = std::min(
+        std::max(std::min(std::max(2 * nev + 1, nev + 20), budget), nev + 16), n - n_locked);
     result.n_requested = static_cast<int>(nev);
     log("attempt ", attempt, estimating ? " (estimate)" : "", ": nev=", nev, ", ncv=", ncv,
         ", sigma=", sigma, ", ", n_locked, " locked");
     const auto start = Clock::now();
     ComputedPairs computed;
     try {
-      computed = run_eps(eps.get, ksp, like.get, locked, sliced, nev, ncv,
-                         estimating ? kEstimateTolerance : options.tolerance,
-                         options.max_iterations, n_solves);
+      if (!eps.get) create_eps(pencil, sigma, setup, eps, ksp);
+      if (n_locked > 0)
+        check_petsc(
+            EPSSetDeflationSpace(eps.get, static_cast<PetscInt>(n_locked), locked.vectors.v.data()),
+            "EPSSetDeflationSpace");
+      if (!sliced)
+        check_petsc(EPSSetDimensions(eps.get, nev, ncv, PETSC_DEFAULT), "EPSSetDimensions");
+      check_petsc(EPSSetTolerances(eps.get, estimating ? kEstimateTolerance : options.tolerance,
+                                   options.max_iterations),
+                  "EPSSetTolerances");
+      check_petsc(EPSSolve(eps.get), "EPSSolve");
+      computed = converged_pairs(eps.get, like.get);
+      PetscInt solves = 0;
+      check_petsc(KSPGetTotalIterations(ksp, &solves), "KSPGetTotalIterations");
+      n_solves = n_solves_destroyed + solves;
+      if (!estimating && !sliced) {
+        // Checked against this run's factor, which is freed below. K has been restored
+        // (ST_MATMODE_INPLACE): the factor of K − σM is kept as it is, not recomputed from K.
+        check_petsc(KSPSetReusePreconditioner(ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
+        computed.shift_invert_residual = shift_invert_residuals(ksp, pencil.M, computed, sigma);
+        result.factor_per_rank = factor_per_rank(ksp);
+      }
     } catch (const NumericalError& error) {
       result.timings.lanczos += seconds_since(start);
       return finish_empty(ModalStatus::FactorizationFailed, error.what());
@@ -524,14 +474,25 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
         " converged pairs, ", n_solves, " operator applications in all");
     if (estimating) {
       estimating = false;
-      if (refine_target(eps.get, computed.values, plan, options, log, sigma))
+      const double refined =
+          shift_for_lowest(sigma, computed.values.omega2, plan.wanted, options.shift_fraction);
+      if (refined != sigma) {
+        log("shift refined from the estimate: sigma ", sigma, " -> ", refined);
+        sigma = refined;
         result.shift_omega2 = sigma;
+        check_petsc(EPSSetTarget(eps.get, sigma), "EPSSetTarget");
+      }
       result.n_estimate_operator_applications = static_cast<int>(n_solves);
       --attempt;  // the estimate is not an attempt of the certificate
       continue;
     }
+    // The EPS (basis, copy of K − σM, factor) goes before the certificate's counts factorise.
+    n_solves_destroyed = n_solves;
+    eps.reset();
+    ksp = nullptr;
     found = merged(locked, computed);
-    withhold_for_testing(options.withhold_mode_for_testing, found);
+    const int withheld = options.withhold_mode_for_testing;
+    if (withheld >= 0 && withheld < static_cast<int>(found.values.size())) found.erase(withheld);
     verdict = certifier.apply(found.values, sigma);
     if (verdict != Verdict::Missing || sliced) break;  // slicing: SLEPc's own inertia bounds
     log("certificate: ", certifier.failure, " Retrying with the ", found.values.size(),
@@ -539,19 +500,100 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
     if (attempt < options.max_attempts) std::swap(locked, found);
   }
   result.n_operator_applications = static_cast<int>(n_solves);
-  if (!sliced) result.factor_per_rank = factor_per_rank(ksp);
   result.eigensolver = sliced ? "SLEPc Krylov-Schur, spectrum slicing (MUMPS inertia)"
                               : "SLEPc Krylov-Schur (MUMPS shift-invert)";
   record_certificate(result, plan, certifier, verdict);
 
   // Accepted pairs: normalised, checked and gathered in parallel.
   const Index kept = std::min(certifier.accepted_count, found.values.size());
+  const auto verify_start = Clock::now();
+  result.modes.setZero(n, kept);
+  result.relative_residual.resize(kept);
   try {
-    verify_and_gather(pencil, found, kept, sigma, sliced, ksp, result);
+    if (sliced) {
+      // The slices' factors are at their interior shifts: the residuals' operator is a factor
+      // of its own at σ < 0.
+      const ShiftedFactor below_spectrum(pencil, sigma, false, options.factor_out_of_core);
+      result.factor_per_rank = factor_per_rank(below_spectrum.ksp.get);
+      found.shift_invert_residual =
+          shift_invert_residuals(below_spectrum.ksp.get, pencil.M, found, sigma);
+    }
+    result.shift_invert_residual = found.shift_invert_residual.head(kept);
+    OwnedVec K_phi, M_phi, work;
+    check_petsc(MatCreateVecs(pencil.K, &K_phi.get, &M_phi.get), "MatCreateVecs");
+    check_petsc(VecDuplicate(M_phi.get, &work.get), "VecDuplicate");
+    result.omega2 = found.values.omega2.head(kept);
+    OwnedVecs M_owned;
+    M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
+    std::vector<Vec>& M_modes = M_owned.v;
+    ModeGatherer gatherer(like.get, pencil.original_equation);
+    const double shift_scale = std::abs(sigma);
+    for (Index j = 0; j < kept; ++j) {
+      const double value = result.omega2[j];
+      Vec& phi = found.vectors.v[static_cast<std::size_t>(j)];
+      check_petsc(MatMult(pencil.M, phi, M_phi.get), "MatMult");
+      PetscScalar modal_mass = 0.0;
+      check_petsc(VecDot(phi, M_phi.get, &modal_mass), "VecDot");
+      if (PetscRealPart(modal_mass) > 0.0) {
+        const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
+        check_petsc(VecScale(phi, scale), "VecScale");
+        check_petsc(VecScale(M_phi.get, scale), "VecScale");
+      }
+      // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
+      check_petsc(MatMult(pencil.K, phi, K_phi.get), "MatMult");
+      PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
+      check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
+      check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
+      check_petsc(VecWAXPY(work.get, -value, M_phi.get, K_phi.get), "VecWAXPY");
+      check_petsc(VecNorm(work.get, NORM_2, &residual), "VecNorm");
+      const double scale =
+          std::max({static_cast<double>(k_norm), std::abs(value) * m_norm, shift_scale * m_norm});
+      result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
+      check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
+      check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
+      gatherer.gather(phi, result.modes.col(j));
+      check_petsc(VecDestroy(&phi), "VecDestroy");  // gathered: the distributed copy goes
+      // Sign rule of mass_normalise on the gathered mode (the same on every rank).
+      const bool flipped = [&] {
+        Eigen::VectorXd copy = result.modes.col(j);
+        orient_mode(result.modes.col(j));
+        return copy.dot(result.modes.col(j)) < 0.0;
+      }();
+      if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
+    }
+    found.vectors.destroy();
+    // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
+    // per column (VecMDot of the scattered mode against all M φ_j).
+    double gram_error = 0.0;
+    std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
+    for (Index i = 0; i < kept; ++i) {
+      scatter_local(result.modes.col(i), work.get, pencil.original_equation);
+      check_petsc(VecMDot(work.get, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
+                  "VecMDot");
+      for (Index j = 0; j < kept; ++j) {
+        const double target = i == j ? 1.0 : 0.0;
+        gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));
+      }
+    }
+    result.max_orthogonality_error = gram_error;
   } catch (const NumericalError& error) {
     return finish_empty(ModalStatus::NotConverged, error.what());
   }
-  result.slices.push_back(band_slice(result, sigma, certifier, kept, n_solves));
+  result.max_residual = kept > 0 ? result.relative_residual.maxCoeff() : 0.0;
+  result.max_shift_invert_residual = kept > 0 ? result.shift_invert_residual.maxCoeff() : 0.0;
+  result.timings.verification += seconds_since(verify_start);
+  ModalSlice slice;  // the whole band as one slice of the factor at σ
+  slice.shift_omega2 = sigma;
+  slice.lower_omega2 = sigma;
+  slice.upper_omega2 = certifier.certified_shift;
+  slice.sturm_upper = certifier.certified_count;
+  slice.n_modes = static_cast<int>(kept);
+  slice.factorization = "mumps_distributed";
+  slice.n_runs = result.n_attempts;
+  slice.n_requested = result.n_requested;
+  slice.n_solves = n_solves;
+  slice.lanczos_seconds = result.timings.lanczos;
+  result.slices.push_back(slice);
 
   std::ostringstream message;
   describe_outcome(message, result, plan, certifier, verdict, kept, n, last_run_converged);

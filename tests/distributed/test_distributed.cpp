@@ -133,8 +133,35 @@ TEST(Distributed, UnderframeWithRbe3SpringAndMassAsSerial) {
 
 TEST(Distributed, DefaultCoachAsSerial) {
   const Model model = bundled("meshes/icf_coach/coach.yaml");
-  expect_same_modes(solve_model(model, false, Backend::Serial),
-                    solve_model(model, false, Backend::Slepc));
+  const SolveOutcome distributed = solve_model(model, false, Backend::Slepc);
+  expect_same_modes(solve_model(model, false, Backend::Serial), distributed);
+  // Every rank's rows, factor and own phase times, for summary.json's `ranks`.
+  ASSERT_EQ(static_cast<int>(distributed.ranks.size()), PetscSession::size());
+  long rows = 0;
+  for (const RankUsage& rank : distributed.ranks) {
+    rows += rank.rows;
+    EXPECT_GT(rank.factor.entries, 0.0);
+    ASSERT_FALSE(rank.timings.empty());
+    double krylov = 0.0;
+    for (const auto& [phase, seconds] : rank.timings)
+      if (phase == "lanczos") krylov = seconds;
+    EXPECT_GT(krylov, 0.0);
+  }
+  EXPECT_EQ(rows, distributed.n_equations);
+}
+
+TEST(Distributed, OutOfCoreFactorGivesTheSameModesInLessMemory) {
+  const Model model = bundled("meshes/icf_coach/coach.yaml");
+  const SolveOutcome serial = solve_model(model, false, Backend::Serial);
+  const SolveOutcome on_disk = solve_model(model, false, Backend::Slepc, true);
+  expect_same_modes(serial, on_disk);
+  // MUMPS' in-core memory of the out-of-core factorisation (INFO(16)) is below its in-core
+  // estimate (INFO(15)) on every rank: the factors went to disk.
+  ASSERT_EQ(static_cast<int>(on_disk.modal.factor_per_rank.size()), PetscSession::size());
+  for (const auto& rank : on_disk.modal.factor_per_rank)
+    EXPECT_LT(rank.used_mb, 0.8 * rank.estimated_mb);
+  // The serial backend has no out-of-core factor: an input error, not a silent in-core solve.
+  EXPECT_THROW(solve_model(model, false, Backend::Serial, true), InputError);
 }
 
 TEST(Distributed, SturmCountsEqualTheSerialCounts) {
