@@ -351,6 +351,81 @@ SturmCountResult distributed_sturm_count(const DistributedPencil& pencil, double
   return result;
 }
 
+namespace {
+
+/// The first `kept` pairs of `found` (mass-normalised in place, their distributed vectors freed
+/// as they are gathered): ω², the relative residuals ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖),
+/// max |ΦᵀMΦ − I| and the modes gathered on every rank, in the DofMap's equation order, into
+/// `result` (collective; NumericalError from PETSc).
+void check_and_gather(const DistributedPencil& pencil, ComputedPairs& found, Index kept,
+                      double sigma, Vec like, ModalResult& result) {
+  const Index n = static_cast<Index>(pencil.original_equation.size());
+  result.modes.setZero(n, kept);
+  result.relative_residual.resize(kept);
+  OwnedVec K_phi, M_phi, work;
+  check_petsc(MatCreateVecs(pencil.K, &K_phi.get, &M_phi.get), "MatCreateVecs");
+  check_petsc(VecDuplicate(M_phi.get, &work.get), "VecDuplicate");
+  result.omega2 = found.values.omega2.head(kept);
+  OwnedVecs M_owned;
+  M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
+  std::vector<Vec>& M_modes = M_owned.v;
+  ModeGatherer gatherer(like, pencil.original_equation);
+  const double shift_scale = std::abs(sigma);
+  for (Index j = 0; j < kept; ++j) {
+    const double value = result.omega2[j];
+    Vec& phi = found.vectors.v[static_cast<std::size_t>(j)];
+    check_petsc(MatMult(pencil.M, phi, M_phi.get), "MatMult");
+    PetscScalar modal_mass = 0.0;
+    check_petsc(VecDot(phi, M_phi.get, &modal_mass), "VecDot");
+    if (PetscRealPart(modal_mass) > 0.0) {
+      const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
+      check_petsc(VecScale(phi, scale), "VecScale");
+      check_petsc(VecScale(M_phi.get, scale), "VecScale");
+    }
+    // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
+    check_petsc(MatMult(pencil.K, phi, K_phi.get), "MatMult");
+    PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
+    check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
+    check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
+    check_petsc(VecWAXPY(work.get, -value, M_phi.get, K_phi.get), "VecWAXPY");
+    check_petsc(VecNorm(work.get, NORM_2, &residual), "VecNorm");
+    const double scale =
+        std::max({static_cast<double>(k_norm), std::abs(value) * m_norm, shift_scale * m_norm});
+    result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
+    check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
+    check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
+    gatherer.gather(phi, result.modes.col(j));
+    check_petsc(VecDestroy(&phi), "VecDestroy");  // gathered: the distributed copy goes
+    // Sign rule of mass_normalise on the gathered mode (the same on every rank).
+    const bool flipped = [&] {
+      Eigen::VectorXd copy = result.modes.col(j);
+      orient_mode(result.modes.col(j));
+      return copy.dot(result.modes.col(j)) < 0.0;
+    }();
+    if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
+  }
+  found.vectors.destroy();
+  // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
+  // per column (VecMDot of the scattered mode against all M φ_j).
+  double gram_error = 0.0;
+  std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
+  for (Index i = 0; i < kept; ++i) {
+    scatter_local(result.modes.col(i), work.get, pencil.original_equation);
+    check_petsc(VecMDot(work.get, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
+                "VecMDot");
+    for (Index j = 0; j < kept; ++j) {
+      const double target = i == j ? 1.0 : 0.0;
+      gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));
+    }
+  }
+  result.max_orthogonality_error = gram_error;
+}
+
+}  // namespace
+
+// long-function: the certificate's attempt loop (estimate, eigensolve, free the EPS, count,
+// retry with the pairs locked) shares one state — plan, Certifier, locked pairs, shift, EPS —
+// across its steps; the steps that stand alone are the functions above and band_plan.hpp's.
 ModalResult solve_modal_distributed(const DistributedPencil& pencil, const ModalRequest& asked,
                                     const ModalOptions& options) {
   const ModalRequest request = checked_request(asked, options);
@@ -507,8 +582,6 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   // Accepted pairs: normalised, checked and gathered in parallel.
   const Index kept = std::min(certifier.accepted_count, found.values.size());
   const auto verify_start = Clock::now();
-  result.modes.setZero(n, kept);
-  result.relative_residual.resize(kept);
   try {
     if (sliced) {
       // The slices' factors are at their interior shifts: the residuals' operator is a factor
@@ -519,63 +592,7 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
           shift_invert_residuals(below_spectrum.ksp.get, pencil.M, found, sigma);
     }
     result.shift_invert_residual = found.shift_invert_residual.head(kept);
-    OwnedVec K_phi, M_phi, work;
-    check_petsc(MatCreateVecs(pencil.K, &K_phi.get, &M_phi.get), "MatCreateVecs");
-    check_petsc(VecDuplicate(M_phi.get, &work.get), "VecDuplicate");
-    result.omega2 = found.values.omega2.head(kept);
-    OwnedVecs M_owned;
-    M_owned.v.assign(static_cast<std::size_t>(kept), nullptr);
-    std::vector<Vec>& M_modes = M_owned.v;
-    ModeGatherer gatherer(like.get, pencil.original_equation);
-    const double shift_scale = std::abs(sigma);
-    for (Index j = 0; j < kept; ++j) {
-      const double value = result.omega2[j];
-      Vec& phi = found.vectors.v[static_cast<std::size_t>(j)];
-      check_petsc(MatMult(pencil.M, phi, M_phi.get), "MatMult");
-      PetscScalar modal_mass = 0.0;
-      check_petsc(VecDot(phi, M_phi.get, &modal_mass), "VecDot");
-      if (PetscRealPart(modal_mass) > 0.0) {
-        const double scale = 1.0 / std::sqrt(PetscRealPart(modal_mass));
-        check_petsc(VecScale(phi, scale), "VecScale");
-        check_petsc(VecScale(M_phi.get, scale), "VecScale");
-      }
-      // ‖Kφ − ω²Mφ‖ / max(‖Kφ‖, |ω²|‖Mφ‖, |σ|‖Mφ‖), as relative_residuals (modal_pairs.hpp).
-      check_petsc(MatMult(pencil.K, phi, K_phi.get), "MatMult");
-      PetscReal k_norm = 0.0, m_norm = 0.0, residual = 0.0;
-      check_petsc(VecNorm(K_phi.get, NORM_2, &k_norm), "VecNorm");
-      check_petsc(VecNorm(M_phi.get, NORM_2, &m_norm), "VecNorm");
-      check_petsc(VecWAXPY(work.get, -value, M_phi.get, K_phi.get), "VecWAXPY");
-      check_petsc(VecNorm(work.get, NORM_2, &residual), "VecNorm");
-      const double scale =
-          std::max({static_cast<double>(k_norm), std::abs(value) * m_norm, shift_scale * m_norm});
-      result.relative_residual[j] = scale > 0.0 ? residual / scale : residual;
-      check_petsc(VecDuplicate(M_phi.get, &M_modes[static_cast<std::size_t>(j)]), "VecDuplicate");
-      check_petsc(VecCopy(M_phi.get, M_modes[static_cast<std::size_t>(j)]), "VecCopy");
-      gatherer.gather(phi, result.modes.col(j));
-      check_petsc(VecDestroy(&phi), "VecDestroy");  // gathered: the distributed copy goes
-      // Sign rule of mass_normalise on the gathered mode (the same on every rank).
-      const bool flipped = [&] {
-        Eigen::VectorXd copy = result.modes.col(j);
-        orient_mode(result.modes.col(j));
-        return copy.dot(result.modes.col(j)) < 0.0;
-      }();
-      if (flipped) check_petsc(VecScale(M_modes[static_cast<std::size_t>(j)], -1.0), "VecScale");
-    }
-    found.vectors.destroy();
-    // max |ΦᵀMΦ − I| from the gathered modes' distributed images: φ_iᵀ(Mφ_j) by one reduction
-    // per column (VecMDot of the scattered mode against all M φ_j).
-    double gram_error = 0.0;
-    std::vector<PetscScalar> dots(static_cast<std::size_t>(kept));
-    for (Index i = 0; i < kept; ++i) {
-      scatter_local(result.modes.col(i), work.get, pencil.original_equation);
-      check_petsc(VecMDot(work.get, static_cast<PetscInt>(kept), M_modes.data(), dots.data()),
-                  "VecMDot");
-      for (Index j = 0; j < kept; ++j) {
-        const double target = i == j ? 1.0 : 0.0;
-        gram_error = std::max(gram_error, std::abs(PetscRealPart(dots[j]) - target));
-      }
-    }
-    result.max_orthogonality_error = gram_error;
+    check_and_gather(pencil, found, kept, sigma, like.get, result);
   } catch (const NumericalError& error) {
     return finish_empty(ModalStatus::NotConverged, error.what());
   }
