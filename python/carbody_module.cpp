@@ -384,6 +384,25 @@ PYBIND11_MODULE(carbody, m) {
                                for (const auto& spring : self.springs) names.push_back(spring.name);
                                return names;
                              })
+      .def_property_readonly(
+          "skew_supports",
+          [](const Model& self) {
+            py::list supports;
+            for (const auto& support : self.skew_supports) {
+              py::dict d;
+              d["name"] = support.name;
+              std::vector<long> ids;
+              for (int node : support.nodes) ids.push_back(self.mesh.node_id(node));
+              d["nodes"] = ids;
+              d["axes"] = Eigen::Matrix3d(support.axes);
+              d["fixed"] = std::vector<bool>(support.fixed.begin(), support.fixed.end());
+              supports.append(d);
+            }
+            return supports;
+          },
+          "supports in a nodal frame (deck SPCs in a skew CD frame, *TRANSFORM + *BOUNDARY): "
+          "name, node ids, axes (rows: the local axes in global coordinates), fixed (six flags, "
+          "local translations then rotations); exact constraints, not springs")
       .def_property(
           "request", [](const Model& self) { return self.analysis.request; },
           [](Model& self, const ModalRequest& request) { self.analysis.request = request; },

@@ -74,6 +74,7 @@ carbody_add_gtest(test_pipeline LABEL regression
     regression/test_modal_request.cpp
     regression/test_compare.cpp
     regression/test_update.cpp
+    regression/test_skew_supports.cpp
   LIBS carbody::pipeline VTK::IOXML nlohmann_json::nlohmann_json)
 add_dependencies(test_pipeline carbody)
 

@@ -3,6 +3,7 @@
 #include <carbody/core/error.hpp>
 #include <carbody/core/rigid_offset.hpp>
 #include <carbody/dof/dof_map.hpp>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -83,6 +84,11 @@ void collect_link_terms(const Model& model, std::vector<DofStatus>& status,
                         std::unordered_map<int, std::string>& defined_by) {
   const Mesh& mesh = model.mesh;
   auto add_dependent = [&](int index, RawTerms terms, const std::string& link_name) {
+    CARBODY_REQUIRE(status[index] != DofStatus::Skew,
+                    "rigid link '" << link_name << "': " << dof_label(mesh, index)
+                                   << " has a skew support (" << defined_by[index]
+                                   << ") and is dependent in the link; put the support on the "
+                                      "independent node instead");
     CARBODY_REQUIRE(status[index] != DofStatus::Fixed,
                     "rigid link '" << link_name << "': " << dof_label(mesh, index)
                                    << " is both fixed by a support and dependent in the link; "
@@ -127,6 +133,113 @@ void collect_link_terms(const Model& model, std::vector<DofStatus>& status,
   }
 }
 
+/// A free local component of a skew support: its node, component (0–5) and axis (global).
+struct LocalSlot {
+  int node;
+  int component;
+  Vec3 axis;
+};
+
+/// The global support that fixes node DOF `index` (for messages).
+std::string fixing_support(const Model& model, int index) {
+  for (const auto& support : model.supports) {
+    for (int node : support.nodes) {
+      if (kDofsPerNode * node + index % kDofsPerNode == index &&
+          support.fixed[index % kDofsPerNode])
+        return support.name;
+    }
+  }
+  return "";
+}
+
+/// The skew supports (dof_map.hpp): per node and part (translations, rotations) with a fixed
+/// local component, a slot (index n_dofs + slot in `status`, Free) for each free local component
+/// and the three global DOFs Skew with raw terms u_i = Σ_k a_k(i) q_k; all three fixed: Fixed.
+/// InputError for two frames at one node or a global support fixing a direction a free local
+/// axis has a component along.
+void collect_skew_terms(const Model& model, std::vector<DofStatus>& status,
+                        std::vector<LocalSlot>& slots, std::unordered_map<int, RawTerms>& raw,
+                        std::unordered_map<int, std::string>& defined_by, int& n_local_fixed) {
+  const Mesh& mesh = model.mesh;
+  const int n_dofs = kDofsPerNode * mesh.n_nodes();
+  std::map<int, std::pair<const SkewSupport*, std::array<bool, 6>>> at_node;
+  for (const auto& support : model.skew_supports) {
+    for (int node : support.nodes) {
+      CARBODY_REQUIRE(node >= 0 && node < mesh.n_nodes(), "skew support '"
+                                                              << support.name << "': node index "
+                                                              << node << " is not in the mesh");
+      auto [it, inserted] = at_node.try_emplace(node, &support, support.fixed);
+      if (inserted) continue;
+      CARBODY_REQUIRE((it->second.first->axes - support.axes).isZero(1e-12),
+                      "skew support '" << support.name << "': node " << mesh.node_id(node)
+                                       << " is also in skew support '" << it->second.first->name
+                                       << "' with other axes; a node has one nodal frame");
+      for (int d = 0; d < kDofsPerNode; ++d)
+        it->second.second[d] = it->second.second[d] || support.fixed[d];
+    }
+  }
+  for (const auto& [node, entry] : at_node) {
+    const SkewSupport& support = *entry.first;
+    std::array<bool, 6> fixed = entry.second;
+    const std::string name = "skew support '" + support.name + "'";
+    for (int part = 0; part < 2; ++part) {
+      const int first = kDofsPerNode * node + 3 * part;
+      int n_fixed = 0;
+      for (int k = 0; k < 3; ++k) n_fixed += fixed[3 * part + k] ? 1 : 0;
+      if (n_fixed == 0) continue;
+      // Global supports here: a free local axis in their span is fixed too, one orthogonal to it
+      // stays free, any other is a conflict.
+      std::array<bool, 3> globally_fixed{{false, false, false}};
+      for (int i = 0; i < 3; ++i) globally_fixed[i] = status[first + i] == DofStatus::Fixed;
+      for (int k = 0; k < 3; ++k) {
+        if (fixed[3 * part + k]) continue;
+        double in_span = 0.0;
+        int along = -1;
+        for (int i = 0; i < 3; ++i) {
+          if (!globally_fixed[i]) continue;
+          in_span += support.axes(k, i) * support.axes(k, i);
+          if (std::abs(support.axes(k, i)) > 1e-12) along = i;
+        }
+        if (in_span > 1.0 - 1e-12) {
+          fixed[3 * part + k] = true;
+          ++n_fixed;
+        } else {
+          CARBODY_REQUIRE(along < 0, "support '"
+                                         << fixing_support(model, first + along) << "' fixes "
+                                         << dof_label(mesh, first + std::max(along, 0)) << " but "
+                                         << name << " leaves free its local component "
+                                         << kLocalDofNames[3 * part + k] << ", which has a "
+                                         << kDofNames[3 * part + std::max(along, 0)]
+                                         << " part; give the constraints of a node in one frame");
+        }
+      }
+      n_local_fixed += n_fixed;
+      if (n_fixed == 3) {
+        for (int i = 0; i < 3; ++i) status[first + i] = DofStatus::Fixed;
+        n_local_fixed -= 3;  // counted as global Fixed DOFs
+        continue;
+      }
+      std::array<int, 3> slot_index{{-1, -1, -1}};
+      for (int k = 0; k < 3; ++k) {
+        if (fixed[3 * part + k]) continue;
+        slot_index[k] = n_dofs + static_cast<int>(slots.size());
+        slots.push_back({node, 3 * part + k, support.axes.row(k).transpose()});
+        status.push_back(DofStatus::Free);
+      }
+      for (int i = 0; i < 3; ++i) {
+        RawTerms terms;
+        for (int k = 0; k < 3; ++k) {
+          if (slot_index[k] >= 0 && !globally_fixed[i] && support.axes(k, i) != 0.0)
+            terms.emplace_back(slot_index[k], support.axes(k, i));
+        }
+        status[first + i] = DofStatus::Skew;
+        raw[first + i] = std::move(terms);
+        defined_by[first + i] = name;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 DofMap::DofMap(const Model& model, const std::vector<char>& active) {
@@ -145,9 +258,12 @@ DofMap::DofMap(const Model& model, const std::vector<char>& active) {
     }
   }
 
-  // Raw multipoint constraints, in node-DOF indices.
+  // Raw multipoint constraints, in node-DOF indices (local components after the node DOFs).
   std::unordered_map<int, RawTerms> raw;
   std::unordered_map<int, std::string> defined_by;
+  std::vector<LocalSlot> slots;
+  collect_skew_terms(model, m_status, slots, raw, defined_by, m_n_local_fixed);
+  const int n_total = static_cast<int>(m_status.size());
   collect_link_terms(model, m_status, m_warnings, raw, defined_by);
 
   // Resolve chains of dependencies down to independent (free or fixed) DOFs.
@@ -162,7 +278,7 @@ DofMap::DofMap(const Model& model, const std::vector<char>& active) {
     visiting[index] = 1;
     std::map<int, double> sum;
     for (const auto& [dependency, coefficient] : raw.at(index)) {
-      if (m_status[dependency] == DofStatus::Dependent) {
+      if (m_status[dependency] == DofStatus::Dependent || m_status[dependency] == DofStatus::Skew) {
         for (const auto& [leaf, leaf_coefficient] : resolve(dependency))
           sum[leaf] += coefficient * leaf_coefficient;
       } else if (m_status[dependency] == DofStatus::Free) {
@@ -175,7 +291,7 @@ DofMap::DofMap(const Model& model, const std::vector<char>& active) {
   };
 
   // A free DOF is kept if an element acts on it directly or through an active dependent DOF.
-  std::vector<char> keep(n_dofs, 0);
+  std::vector<char> keep(n_total, 0);
   for (int index = 0; index < n_dofs; ++index) {
     if (m_status[index] == DofStatus::Free && active[index]) keep[index] = 1;
   }
@@ -187,15 +303,27 @@ DofMap::DofMap(const Model& model, const std::vector<char>& active) {
     }
   }
 
-  std::vector<int> equation(n_dofs, -1);
-  for (int index = 0; index < n_dofs; ++index) {
-    if (m_status[index] != DofStatus::Free) continue;
+  // Node by node: the free node DOFs, then the node's local components (dof_map.hpp).
+  std::vector<int> equation(n_total, -1);
+  auto number = [&](int index, int owner, int axis) {
+    if (m_status[index] != DofStatus::Free) return;
     if (!keep[index]) {
       m_status[index] = DofStatus::Inactive;
-      continue;
+      return;
     }
     equation[index] = m_n_equations++;
-    m_equation_owner.push_back(index);
+    m_equation_owner.push_back(owner);
+    if (!slots.empty()) m_equation_axis.push_back(axis);
+  };
+  for (const LocalSlot& slot : slots) m_local_axes.push_back(slot.axis);
+  std::size_t next_slot = 0;
+  for (int node = 0; node < m_n_nodes; ++node) {
+    for (int d = 0; d < kDofsPerNode; ++d)
+      number(kDofsPerNode * node + d, kDofsPerNode * node + d, -1);
+    for (; next_slot < slots.size() && slots[next_slot].node == node; ++next_slot) {
+      const int slot = static_cast<int>(next_slot);
+      number(n_dofs + slot, kDofsPerNode * node + slots[next_slot].component, slot);
+    }
   }
 
   m_term_offsets.resize(n_dofs + 1);
@@ -204,7 +332,7 @@ DofMap::DofMap(const Model& model, const std::vector<char>& active) {
     m_term_offsets[index] = static_cast<int>(m_terms.size());
     if (m_status[index] == DofStatus::Free) {
       m_terms.push_back({equation[index], 1.0});
-    } else if (m_status[index] == DofStatus::Dependent) {
+    } else if (m_status[index] == DofStatus::Dependent || m_status[index] == DofStatus::Skew) {
       for (const auto& [leaf, coefficient] : resolve(index)) {
         if (equation[leaf] >= 0 && coefficient != 0.0)
           m_terms.push_back({equation[leaf], coefficient});
@@ -225,6 +353,11 @@ Eigen::VectorXd DofMap::expand(const Eigen::VectorXd& reduced) const {
     nodal(index) = value;
   }
   return nodal;
+}
+
+int DofMap::n_local_equations() const {
+  return static_cast<int>(std::count_if(m_equation_axis.begin(), m_equation_axis.end(),
+                                        [](int axis) { return axis >= 0; }));
 }
 
 int DofMap::count(DofStatus status) const {

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <carbody/assembly/element_loop.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/core/file_system.hpp>
 #include <carbody/io/deck_common.hpp>
@@ -10,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace carbody::deck {
@@ -420,49 +420,73 @@ bool global_components(const Mat3& axes, const std::array<bool, 3>& local,
   return n_global == n_local;
 }
 
-void add_framed_constraints(Model& model, const std::vector<FramedConstraint>& constraints,
-                            std::vector<std::string>& notes) {
-  // Exact part: global component masks per (origin, node); skew part: penalty components.
-  std::map<std::pair<std::string, std::array<bool, 6>>, std::vector<int>> exact;
-  std::map<int, std::array<bool, 6>> exact_mask;
-  struct Penalty {
-    Mat3 axes;
-    std::array<bool, 6> local{{false, false, false, false, false, false}};
-    std::string origin;
-  };
-  std::map<int, Penalty> penalties;
+namespace {
 
-  for (const auto& constraint : constraints) {
-    std::array<bool, 6> mask{{false, false, false, false, false, false}};
-    for (int part = 0; part < 2; ++part) {
-      std::array<bool, 3> local{{constraint.fixed[3 * part], constraint.fixed[3 * part + 1],
-                                 constraint.fixed[3 * part + 2]}};
-      if (!local[0] && !local[1] && !local[2]) continue;
-      std::array<bool, 3> global{{false, false, false}};
-      if (!global_components(constraint.axes, local, global)) {
-        // Peel off the local axes that are global axes, then try the rest as a set.
-        for (int k = 0; k < 3; ++k) {
-          if (!local[k]) continue;
-          for (int i = 0; i < 3; ++i) {
-            if (std::abs(constraint.axes(k, i)) > 1.0 - 1e-12) {
-              mask[3 * part + i] = true;
-              local[k] = false;
-            }
+/// The global component mask equal to a constraint's local components, if there is one: per part
+/// (translations, rotations) the whole local set, or else the local axes that are global axes and
+/// the rest as a set (global_components).
+std::optional<std::array<bool, 6>> global_mask(const FramedConstraint& constraint) {
+  std::array<bool, 6> mask{{false, false, false, false, false, false}};
+  for (int part = 0; part < 2; ++part) {
+    std::array<bool, 3> local{{constraint.fixed[3 * part], constraint.fixed[3 * part + 1],
+                               constraint.fixed[3 * part + 2]}};
+    if (!local[0] && !local[1] && !local[2]) continue;
+    std::array<bool, 3> global{{false, false, false}};
+    if (!global_components(constraint.axes, local, global)) {
+      // Peel off the local axes that are global axes, then try the rest as a set.
+      for (int k = 0; k < 3; ++k) {
+        if (!local[k]) continue;
+        for (int i = 0; i < 3; ++i) {
+          if (std::abs(constraint.axes(k, i)) > 1.0 - 1e-12) {
+            mask[3 * part + i] = true;
+            local[k] = false;
           }
         }
-        global = {false, false, false};
-        if ((local[0] || local[1] || local[2]) &&
-            !global_components(constraint.axes, local, global)) {
-          Penalty& penalty = penalties[constraint.node];
-          penalty.axes = constraint.axes;
-          penalty.origin = constraint.origin;
-          for (int k = 0; k < 3; ++k)
-            penalty.local[3 * part + k] = penalty.local[3 * part + k] || local[k];
-          global = {false, false, false};
-        }
       }
-      for (int i = 0; i < 3; ++i) mask[3 * part + i] = mask[3 * part + i] || global[i];
+      global = {false, false, false};
+      if ((local[0] || local[1] || local[2]) && !global_components(constraint.axes, local, global))
+        return std::nullopt;
     }
+    for (int i = 0; i < 3; ++i) mask[3 * part + i] = mask[3 * part + i] || global[i];
+  }
+  return mask;
+}
+
+std::string component_digits(const std::array<bool, 6>& flags) {
+  std::string digits;
+  for (int d = 0; d < 6; ++d) {
+    if (flags[d]) digits += static_cast<char>('1' + d);
+  }
+  return digits;
+}
+
+}  // namespace
+
+void add_framed_constraints(Model& model, const std::vector<FramedConstraint>& constraints,
+                            std::vector<std::string>& notes) {
+  // Nodes with a constraint no global mask equals: all their constraints go to one SkewSupport.
+  std::map<int, SkewSupport> skew;
+  for (const auto& constraint : constraints) {
+    if (!global_mask(constraint) && !skew.count(constraint.node)) {
+      SkewSupport& support = skew[constraint.node];
+      support.name = constraint.origin + " at node " +
+                     std::to_string(model.mesh.node_id(constraint.node)) + " (nodal frame)";
+      support.nodes = {constraint.node};
+      support.axes = constraint.axes;
+    }
+  }
+  std::map<std::pair<std::string, std::array<bool, 6>>, std::vector<int>> exact;
+  for (const auto& constraint : constraints) {
+    const auto found = skew.find(constraint.node);
+    if (found != skew.end()) {
+      SkewSupport& support = found->second;
+      CARBODY_REQUIRE((support.axes - constraint.axes).isZero(1e-12),
+                      constraint.origin << ": node " << model.mesh.node_id(constraint.node)
+                                        << " is constrained in two different frames");
+      for (int d = 0; d < 6; ++d) support.fixed[d] = support.fixed[d] || constraint.fixed[d];
+      continue;
+    }
+    const std::array<bool, 6> mask = *global_mask(constraint);
     if (std::none_of(mask.begin(), mask.end(), [](bool b) { return b; })) continue;
     exact[{constraint.origin, mask}].push_back(constraint.node);
   }
@@ -471,57 +495,16 @@ void add_framed_constraints(Model& model, const std::vector<FramedConstraint>& c
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     Support support;
-    std::string digits;
-    for (int d = 0; d < 6; ++d) {
-      if (key.second[d]) digits += static_cast<char>('1' + d);
-    }
-    support.name = key.first + " (" + digits + ")";
+    support.name = key.first + " (" + component_digits(key.second) + ")";
     support.nodes = nodes;
     support.fixed = key.second;
     model.supports.push_back(support);
   }
-  if (penalties.empty()) return;
-
-  // Penalty stiffness from the element diagonals at the nodes (translation and rotation kinds).
-  std::vector<std::array<double, 2>> largest(model.mesh.n_nodes(), {0.0, 0.0});
-  for_each_element(model, MassScheme::Consistent, [&](const auto& nodes, const auto& matrices) {
-    for (std::size_t a = 0; a < nodes.size(); ++a) {
-      for (int d = 0; d < kDofsPerNode; ++d) {
-        double& slot = largest[nodes[a]][d / 3];
-        slot = std::max(slot, std::abs(matrices.K(kDofsPerNode * a + d, kDofsPerNode * a + d)));
-      }
-    }
-  });
-  std::array<double, 2> overall{{0.0, 0.0}};
-  for (const auto& l : largest) {
-    overall[0] = std::max(overall[0], l[0]);
-    overall[1] = std::max(overall[1], l[1]);
-  }
-  for (const auto& [node, penalty] : penalties) {
-    Spring spring;
-    spring.name =
-        penalty.origin + " skew constraint at node " + std::to_string(model.mesh.node_id(node));
-    spring.node_a = node;
-    spring.node_b = kGround;
-    spring.axes = penalty.axes;
-    std::string digits;
-    for (int d = 0; d < 6; ++d) {
-      if (!penalty.local[d]) continue;
-      double reference = largest[node][d / 3] > 0.0 ? largest[node][d / 3] : overall[d / 3];
-      CARBODY_REQUIRE(reference > 0.0, penalty.origin
-                                           << ": node " << model.mesh.node_id(node)
-                                           << " has a skew constraint but no element gives "
-                                              "stiffness of that kind anywhere in the model");
-      spring.stiffness(d) = kPenaltyFactor * reference;
-      digits += static_cast<char>('1' + d);
-    }
-    model.springs.push_back(spring);
-    std::ostringstream note;
-    note << penalty.origin << ": node " << model.mesh.node_id(node) << " components " << digits
-         << " lie in a frame no global axes match; applied as a penalty spring (k = "
-         << kPenaltyFactor
-         << " x the node's largest element stiffness; relative error in omega^2 below ~1e-4)";
-    notes.push_back(note.str());
+  for (auto& [node, support] : skew) {
+    notes.push_back(support.name + ": components " + component_digits(support.fixed) +
+                    " lie in a frame no global axes match; constrained exactly in that frame "
+                    "(skew support: the node's equations are its free local components)");
+    model.skew_supports.push_back(std::move(support));
   }
 }
 

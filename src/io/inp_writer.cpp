@@ -512,6 +512,8 @@ class InpWriter {
     }
     for (const Support& support : m_model.supports)
       m_ccx_dependent.insert(support.nodes.begin(), support.nodes.end());
+    for (const SkewSupport& support : m_model.skew_supports)
+      m_ccx_dependent.insert(support.nodes.begin(), support.nodes.end());
     for (std::size_t l = 0; l < m_model.rigid_links.size(); ++l) {
       const RigidLink& link = m_model.rigid_links[l];
       if (link.type == RigidLinkType::Rbe3) {
@@ -577,24 +579,51 @@ class InpWriter {
 
   // --- supports ----------------------------------------------------------------------------------
   void write_supports() {
-    for (const Support& support : m_model.supports) {
-      if (support.nodes.empty()) continue;
-      const std::string nset = name("SPC_", support.name);
-      std::vector<long> ids;
-      for (int n : support.nodes) ids.push_back(node_id(n));
-      m_constraints << "*NSET, NSET=" << nset << "\n";
-      write_id_lines(m_constraints, ids);
-      m_constraints << "*BOUNDARY\n";
-      for (int d = 0; d < 6;) {
-        if (!support.fixed[d]) {
-          ++d;
-          continue;
-        }
-        int last = d;
-        while (last + 1 < 6 && support.fixed[last + 1]) ++last;
-        m_constraints << nset << ", " << d + 1 << ", " << last + 1 << "\n";
-        d = last + 1;
+    for (const Support& support : m_model.supports)
+      write_boundary(name("SPC_", support.name), support.nodes, support.fixed, nullptr);
+    if (m_model.skew_supports.empty()) return;
+    // *TRANSFORM turns every DOF of its nodes, springs included: those are written in global DOFs.
+    std::set<int> spring_nodes;
+    for (const Spring& spring : m_model.springs) {
+      spring_nodes.insert(spring.node_a);
+      spring_nodes.insert(spring.node_b);
+    }
+    for (const SkewSupport& support : m_model.skew_supports) {
+      for (int n : support.nodes) {
+        CARBODY_REQUIRE(!spring_nodes.count(n),
+                        "export: skew support '"
+                            << support.name << "': node " << node_id(n)
+                            << " also carries a spring, which ccx would read in the *TRANSFORM "
+                               "frame; connect the spring through a separate node");
       }
+      write_boundary(name("SKEW_", support.name), support.nodes, support.fixed, &support.axes);
+    }
+  }
+
+  /// *NSET + (with `axes`: *TRANSFORM, TYPE=R, a = first local axis, b = second local axis) +
+  /// *BOUNDARY lines (set, first, last DOF) of the fixed components.
+  void write_boundary(const std::string& nset, const std::vector<int>& nodes,
+                      const std::array<bool, 6>& fixed, const Mat3* axes) {
+    if (nodes.empty()) return;
+    std::vector<long> ids;
+    for (int n : nodes) ids.push_back(node_id(n));
+    m_constraints << "*NSET, NSET=" << nset << "\n";
+    write_id_lines(m_constraints, ids);
+    if (axes) {
+      m_constraints << "*TRANSFORM, NSET=" << nset << ", TYPE=R\n";
+      for (int k = 0; k < 6; ++k) m_constraints << (k ? ", " : "") << num((*axes)(k / 3, k % 3));
+      m_constraints << "\n";
+    }
+    m_constraints << "*BOUNDARY\n";
+    for (int d = 0; d < 6;) {
+      if (!fixed[d]) {
+        ++d;
+        continue;
+      }
+      int last = d;
+      while (last + 1 < 6 && fixed[last + 1]) ++last;
+      m_constraints << nset << ", " << d + 1 << ", " << last + 1 << "\n";
+      d = last + 1;
     }
   }
 

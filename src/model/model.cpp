@@ -15,6 +15,11 @@ bool Model::is_free_free() const {
       if (f && !support.nodes.empty()) return false;
     }
   }
+  for (const auto& support : skew_supports) {
+    for (bool f : support.fixed) {
+      if (f && !support.nodes.empty()) return false;
+    }
+  }
   for (const auto& spring : springs) {
     if (spring.node_b == kGround && spring.stiffness.maxCoeff() > 0.0) return false;
   }

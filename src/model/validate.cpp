@@ -1,7 +1,9 @@
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <carbody/core/error.hpp>
 #include <carbody/core/limits.hpp>
 #include <carbody/model/model.hpp>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -195,6 +197,35 @@ void check_rigid_links(const Model& model, std::vector<std::string>& problems) {
   }
 }
 
+/// Axes (finite, orthonormal), nodes (in the mesh) and components of each skew support; a node in
+/// two skew supports with different axes is a conflict (one nodal frame per node).
+void check_skew_supports(const Model& model, std::vector<std::string>& problems) {
+  std::map<int, const SkewSupport*> frame_of;
+  for (const auto& support : model.skew_supports) {
+    const std::string what = "skew support '" + support.name + "'";
+    if (support.nodes.empty()) problems.push_back(what + ": no nodes");
+    if (std::none_of(support.fixed.begin(), support.fixed.end(), [](bool f) { return f; }))
+      problems.push_back(what + ": no component is fixed");
+    if (!support.axes.allFinite() ||
+        !(support.axes * support.axes.transpose()).isApprox(Mat3::Identity(), 1e-8)) {
+      problems.push_back(what + ": axes are not orthonormal (rows: local axes, unit length)");
+      continue;
+    }
+    for (int node : support.nodes) {
+      if (node < 0 || node >= model.mesh.n_nodes()) {
+        problems.push_back(what + ": node index " + std::to_string(node) + " is not in the mesh");
+        continue;
+      }
+      const auto [it, inserted] = frame_of.emplace(node, &support);
+      if (!inserted && !(it->second->axes - support.axes).isZero(1e-12)) {
+        problems.push_back(what + ": node " + std::to_string(model.mesh.node_id(node)) +
+                           " is also in skew support '" + it->second->name +
+                           "' with other axes; a node has one nodal frame");
+      }
+    }
+  }
+}
+
 /// The eigenvalue request and the analysis settings.
 void check_analysis(const Model& model, std::vector<std::string>& problems) {
   const AnalysisSettings& a = model.analysis;
@@ -244,6 +275,7 @@ void validate(const Model& model) {
   check_point_masses(model, problems);
   check_springs(model, problems);
   check_rigid_links(model, problems);
+  check_skew_supports(model, problems);
   check_analysis(model, problems);
   check_nodes(model.mesh, problems);
   check_content(model, problems);

@@ -271,6 +271,8 @@ quality::QualityReport check_model_quality(const Model& model) {
   }
   for (const auto& support : model.supports)
     used.insert(used.end(), support.nodes.begin(), support.nodes.end());
+  for (const auto& support : model.skew_supports)
+    used.insert(used.end(), support.nodes.begin(), support.nodes.end());
   quality::QualityReport report = quality::check_mesh_quality(model.mesh, {}, used);
   for (const auto& beam : model.beams) {
     quality::add_beam_orientation_check(report, model.mesh, model.mesh.groups()[beam.group].cells,

@@ -12,8 +12,10 @@ namespace carbody {
 Eigen::MatrixXd rigid_body_fields(const Mesh& mesh, const DofMap& dofs, const Vec3& center) {
   Eigen::MatrixXd R(dofs.n_equations(), 6);
   for (int e = 0; e < dofs.n_equations(); ++e) {
+    // The rigid motion's component along the equation's axis (a local axis at a skew support).
     const auto [node, dof] = dofs.owner(e);
-    R.row(e) = rigid_offset_transform(mesh.coordinates(node) - center).row(dof);
+    const Mat6 T = rigid_offset_transform(mesh.coordinates(node) - center);
+    R.row(e) = dofs.direction(e).transpose() * T.middleRows<3>(dof < 3 ? 0 : 3);
   }
   return R;
 }
@@ -105,8 +107,9 @@ RigidModeCheck check_rigid_modes(const SymmetricOperator& K, const SymmetricOper
     diagnosis << check.found - check.expected << " unexpected zero-frequency mode(s) (mechanism): "
               << "the DOFs moving most are";
     for (int k = 0; k < n_show && motion(order[k]) > 0.1; ++k) {
-      const auto [node, dof] = dofs.owner(order[k]);
-      diagnosis << (k ? "," : "") << " node " << mesh.node_id(node) << " " << kDofNames[dof];
+      const int node = dofs.owner(order[k]).first;
+      diagnosis << (k ? "," : "") << " node " << mesh.node_id(node) << " "
+                << dofs.component_name(order[k]);
     }
     diagnosis << "; check connections (unmerged nodes, missing links) and constraints";
   } else if (check.found < check.expected) {

@@ -154,6 +154,10 @@ MassModel mass_model(const Model& model) {
     for (bool fixed : support.fixed)
       parts.free_body = parts.free_body && !(fixed && !support.nodes.empty());
   }
+  for (const auto& support : model.skew_supports) {
+    for (bool fixed : support.fixed)
+      parts.free_body = parts.free_body && !(fixed && !support.nodes.empty());
+  }
   return parts;
 }
 

@@ -141,10 +141,17 @@ Eigen::MatrixXd reduced_mode_shapes(const ModeShapeSet& shapes, const Mesh& mesh
   Eigen::MatrixXd reduced(dofs.n_equations(), shapes.n_modes());
   for (int e = 0; e < dofs.n_equations(); ++e) {
     const auto [node, dof] = dofs.owner(e);
-    const int c = channel[kDofsPerNode * node + dof];
-    CARBODY_REQUIRE(c >= 0, shapes.source << ": no " << kDofNames[dof] << " value at node "
-                                          << mesh.node_id(node));
-    reduced.row(e) = shapes.values.row(c);
+    // x[e] = a · (values of the node's three DOFs of that kind), a the equation's axis.
+    const Vec3 axis = dofs.direction(e);
+    reduced.row(e).setZero();
+    for (int i = 0; i < 3; ++i) {
+      if (axis(i) == 0.0) continue;
+      const int global = (dof < 3 ? 0 : 3) + i;
+      const int c = channel[kDofsPerNode * node + global];
+      CARBODY_REQUIRE(c >= 0, shapes.source << ": no " << kDofNames[global] << " value at node "
+                                            << mesh.node_id(node));
+      reduced.row(e) += axis(i) * shapes.values.row(c);
+    }
   }
   return reduced;
 }

@@ -154,9 +154,10 @@ std::vector<int> InterfaceSet::boundary_equations(const Model& model) const {
         dof.equation >= 0,
         model.source << ": interface node " << model.mesh.node_id(dof.node) << " DOF "
                      << kDofNames[dof.dof]
-                     << " is dependent (a rigid-link slave or RBE3 reference node); Craig-Bampton "
-                     << "constraint modes need independent DOFs: use the link's independent node "
-                     << "as the interface, or the free-interface method");
+                     << " is dependent (a rigid-link slave or RBE3 reference node, or a DOF "
+                     << "expressed in a skew support's frame); Craig-Bampton constraint modes need "
+                     << "independent global DOFs: use the link's independent node as the "
+                     << "interface, or the free-interface method");
     equations.insert(dof.equation);
   }
   return {equations.begin(), equations.end()};

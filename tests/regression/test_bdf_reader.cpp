@@ -163,7 +163,7 @@ TEST(BdfReader, Cord2rCord2cCord2sAndCord1rPositionGridsInBasic) {
   EXPECT_LT((at(7) - Vec3(0, 1, 0)).norm(), 1e-12) << at(7).transpose();
 }
 
-TEST(BdfReader, SpcInACylindricalCdFrameIsExactWhereBasicAxesMatchAndPenaltyWhereSkew) {
+TEST(BdfReader, SpcInACylindricalCdFrameIsASupportWhereBasicAxesMatchAndASkewSupportElsewhere) {
   std::string deck = "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\n" + std::string(kBar);
   deck += "CORD2C,1,,0.,0.,0.,0.,0.,1.\n,1.,0.,0.\n";
   deck += "GRID,1,1,1.,0.,0.,1\n";   // θ = 0: r = x, θ = y
@@ -178,19 +178,21 @@ TEST(BdfReader, SpcInACylindricalCdFrameIsExactWhereBasicAxesMatchAndPenaltyWher
   EXPECT_FALSE(support_fixing(model, node(1), 0));
   EXPECT_TRUE(support_fixing(model, node(2), 1));  // u_r at θ = 90° is UY
   EXPECT_FALSE(support_fixing(model, node(2), 0));
-  EXPECT_TRUE(support_fixing(model, node(3), 2));  // z is basic z everywhere
   EXPECT_TRUE(support_fixing(model, node(4), 0) &&
               support_fixing(model, node(4), 1));  // 12 spans x, y
-  // u_θ at θ = 30°: a penalty spring along (−sin 30°, cos 30°, 0).
-  ASSERT_EQ(model.springs.size(), 1u);
-  const Spring& penalty = model.springs.front();
-  EXPECT_EQ(penalty.node_a, node(3));
-  EXPECT_EQ(penalty.node_b, kGround);
-  EXPECT_TRUE(
-      penalty.axes.row(1).transpose().isApprox(Vec3(-0.5, std::sqrt(3.0) / 2.0, 0.0), 1e-12));
-  EXPECT_GT(penalty.stiffness(1), 0.5 * deck::kPenaltyFactor * 2.1e11 * 1e-4 / std::sqrt(2.0));
-  EXPECT_EQ(penalty.stiffness(0), 0.0);
-  EXPECT_TRUE(has_note(model, "penalty spring"));
+  // u_θ at θ = 30°: an exact skew support in the node's CD frame, holding all the node's
+  // components (2 = u_θ and 3 = u_z), e_θ = (−sin 30°, cos 30°, 0); no spring.
+  EXPECT_TRUE(model.springs.empty());
+  ASSERT_EQ(model.skew_supports.size(), 1u);
+  const SkewSupport& skew = model.skew_supports.front();
+  EXPECT_EQ(skew.nodes, std::vector<int>{node(3)});
+  EXPECT_TRUE(skew.axes.row(1).transpose().isApprox(Vec3(-0.5, std::sqrt(3.0) / 2.0, 0.0), 1e-12));
+  EXPECT_TRUE(skew.axes.row(2).transpose().isApprox(Vec3::UnitZ(), 1e-12));
+  const std::array<bool, 6> fixed{{false, true, true, false, false, false}};
+  EXPECT_EQ(skew.fixed, fixed);
+  EXPECT_FALSE(support_fixing(model, node(3), 2));  // in the skew support, not a global one
+  EXPECT_TRUE(has_note(model, "constrained exactly in that frame"));
+  EXPECT_FALSE(has_note(model, "penalty"));
 }
 
 TEST(BdfReader, ShellsInMillimetreTonneSecondGroupedByPropertyThicknessAndOffset) {

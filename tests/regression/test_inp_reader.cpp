@@ -234,8 +234,12 @@ TEST(InpReader, TransformCylindricalBoundaryAndIncludeAndFrequencyStep) {
   const Model model = read_inp(dir + "/deck.inp");
   EXPECT_TRUE(support_fixing(model, 0, 1));  // u_θ at θ = 0 is UY
   EXPECT_TRUE(support_fixing(model, 1, 0));  // at θ = 90° it is −UX
-  ASSERT_EQ(model.springs.size(), 1u);       // θ = 30°: penalty spring
-  EXPECT_EQ(model.springs[0].node_a, 2);
+  EXPECT_TRUE(model.springs.empty());        // θ = 30°: an exact skew support, no spring
+  ASSERT_EQ(model.skew_supports.size(), 1u);
+  EXPECT_EQ(model.skew_supports[0].nodes, std::vector<int>{2});
+  EXPECT_TRUE(model.skew_supports[0].axes.row(1).transpose().isApprox(
+      Vec3(-0.5, std::sqrt(3.0) / 2.0, 0.0), 1e-12));
+  EXPECT_TRUE(model.skew_supports[0].fixed[1]);
   // *FREQUENCY 12, 1., 250.: the 12 lowest modes in [1, 250] Hz.
   EXPECT_EQ(model.analysis.request.n_modes, std::optional<int>(12));
   EXPECT_EQ(model.analysis.request.f_low_hz, std::optional<double>(1.0));

@@ -74,21 +74,25 @@ TEST(DeckRequest, ATinyCbeamCantileverGivesTheTenLowestModesItsEigrlAsks) {
 }
 
 /// A 0.6 × 0.3 m steel plate (6 × 3 CQUAD4, t = 5 mm, consistent mass), free or clamped along
-/// x = 0, asking `eigrl`.
-std::string plate_deck(const std::string& eigrl, bool clamped) {
+/// x = 0, asking `eigrl`. `skew`: the grids of the edge x = 0.6 in a CORD2R frame no global axis
+/// matches (CD), their local component 2 fixed (a skew roller: an exact skew support).
+std::string plate_deck(const std::string& eigrl, bool clamped, bool skew = false) {
   std::ostringstream deck;
   deck << "SOL 103\nCEND\nMETHOD = 1\n" << (clamped ? "SPC = 1\n" : "") << "BEGIN BULK\n";
   deck << eigrl << "\nPARAM,COUPMASS,1\nMAT1,1,2.1+11,,0.3,7850.\nPSHELL,1,1,0.005,1,,1\n";
   auto id = [](int i, int j) { return 1 + i + 7 * j; };
+  if (skew) deck << "CORD2R,2,,0.,0.,0.,0.3,0.2,1.\n,1.,0.5,0.1\n";
   for (int j = 0; j <= 3; ++j)
     for (int i = 0; i <= 6; ++i)
-      deck << "GRID," << id(i, j) << ",," << 0.1 * i << "," << 0.1 * j << ",0.\n";
+      deck << "GRID," << id(i, j) << ",," << 0.1 * i << "," << 0.1 * j << ",0."
+           << (skew && i == 6 ? ",2" : "") << "\n";
   int element = 1;
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 6; ++i)
       deck << "CQUAD4," << element++ << ",1," << id(i, j) << "," << id(i + 1, j) << ","
            << id(i + 1, j + 1) << "," << id(i, j + 1) << "\n";
   if (clamped) deck << "SPC1,1,123456,1,8,15,22\n";
+  if (skew) deck << "SPC1,1,2,7,14,21,28\n";
   deck << "ENDDATA\n";
   return deck.str();
 }
@@ -103,6 +107,7 @@ TEST(DeckRequest, SolvingTheExportOfAModelReproducesItsModesWithNoOption) {
       {"clamped_band", plate_deck("EIGRL,1,,400.", true)},              // every mode below 400 Hz
       {"clamped_band_lowest", plate_deck("EIGRL,1,5.,2000.,4", true)},  // lower end and count
       {"free_band", plate_deck("EIGRL,1,,300.", false)},                // rigid modes in the band
+      {"skew_roller", plate_deck("EIGRL,1,,,8", true, true)},           // exact skew support
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -116,7 +121,9 @@ TEST(DeckRequest, SolvingTheExportOfAModelReproducesItsModesWithNoOption) {
     options.out_path = path + ".inp";
     options.quiet = true;
     ASSERT_EQ(run_export(options), 0);
-    const SolveOutcome again = solve_model(read_model(options.out_path), false);
+    const Model exported = read_model(options.out_path);
+    EXPECT_EQ(exported.skew_supports.size(), read_model(path).skew_supports.size());
+    const SolveOutcome again = solve_model(exported, false);
     ASSERT_TRUE(again.ok()) << again.message;
     EXPECT_EQ(again.modal.request.source.kind, "deck");
     ASSERT_EQ(again.modal.n_modes(), original.modal.n_modes()) << again.modal.message;

@@ -33,8 +33,8 @@
 ///    frame), CBUSH + PBUSH (K, B, GE, RCV lines in any order; CID, v/G0 or the GA→GB line).
 ///  - RBE2 (CM in the dependent grids' CD), RBE3 (REFC ⊇ 123, independent C = 123), RBAR
 ///    (CNA = 123456, CMB) → RigidLink.
-///  - SPC, SPC1 (THRU), SPCADD, GRID PS → Support; components in a skew CD frame become penalty
-///    springs (deck_common.hpp, add_framed_constraints).
+///  - SPC, SPC1 (THRU), SPCADD, GRID PS → Support; components in a skew CD frame become an exact
+///    SkewSupport in that frame (deck_common.hpp, add_framed_constraints).
 ///  - EIGRL (V1, V2, ND, NORM) and EIGR (F1, F2, ND) selected by METHOD → the modal request
 ///    (core/modal_request.hpp; Nastran's table of V1/V2/ND, docs/model-format.md); PARAM
 ///    WTMASS, COUPMASS (> 0 consistent, else lumped), AUTOSPC (carbody always removes DOFs with

@@ -153,21 +153,14 @@ struct FramedConstraint {
 bool global_components(const Mat3& axes, const std::array<bool, 3>& local,
                        std::array<bool, 3>& global);
 
-/// Adds the constraints to the model as Supports (grouped by their global component pattern).
-/// A set of components no global-axis set equals (a skew SPC such as u_θ = 0 at θ = 30°) becomes a
-/// grounded penalty spring in the nodal frame with k = kPenaltyFactor × the largest diagonal
-/// stiffness of that kind (translation or rotation) the elements give the node — the relative
-/// error in ω² is at most about 1/kPenaltyFactor (a DOF whose constraint carries the whole mode);
-/// each such node is reported in `notes`. Exact skew constraints need a nodal transformation in the
-/// DofMap, which it does not have. Call after all elements are in the model.
+/// Adds the constraints to the model: as Supports (grouped by origin and global component
+/// pattern) where the local components equal a set of global components (an aligned frame, 123 in
+/// any frame, 12 of a cylindrical frame whose axis is a global axis), otherwise as one exact
+/// SkewSupport per node (model.hpp; the DofMap numbers the node's free local components) holding
+/// all the constraints of that node, e.g. a skew SPC such as u_θ = 0 at θ = 30°; each such node
+/// is reported in `notes`. InputError for a node constrained in two different frames.
 void add_framed_constraints(Model& model, const std::vector<FramedConstraint>& constraints,
                             std::vector<std::string>& notes);
-
-/// Penalty factor for skew constraints (see add_framed_constraints). Larger factors make the
-/// constraint tighter but K worse conditioned: at 1e8 the eigenpair residual check (1e-6) fails on
-/// the vega_fixed_circular_plate peer deck, at 1e4 the residuals are ~1e-8 and the frequency error
-/// from the penalty is below 1e-4 relative.
-inline constexpr double kPenaltyFactor = 1e4;
 
 /// Components "123456" → flags; throws InputError naming `what` for other characters.
 std::array<bool, 6> component_flags(const std::string& digits, const std::string& what);

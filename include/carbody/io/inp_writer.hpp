@@ -53,7 +53,10 @@
 ///    coupling node the dependent term of its equations ("dof 1 of node … is already used" when two
 ///    couplings start with the same node), so each coupling starts with a node of positive weight
 ///    that no other constraint (RBE2 slave, support, earlier coupling) uses.
-///  - supports → *BOUNDARY (node, first, last DOF) on an NSET per support.
+///  - supports → *BOUNDARY (node, first, last DOF) on an NSET per support; skew supports → the
+///    same with a *TRANSFORM, TYPE=R on the NSET (a = the first local axis, b = the second; a
+///    left-handed frame is read back with the third axis reversed, the same constraint). A spring
+///    at a skew-supported node is an InputError (*TRANSFORM would turn its DOFs too).
 ///  - *STEP / *FREQUENCY with n_modes and no upper frequency (ccx would drop the modes above it,
 ///    so a slightly stiffer ccx mesh would lose its last modes); solve with `--fmax` in carbody.
 /// Mass: the deck is consistent mass (CalculiX's only scheme); a lumped model gets a note.

@@ -100,6 +100,20 @@ struct Support {
   std::array<bool, 6> fixed{{false, false, false, false, false, false}};
 };
 
+/// Single-point constraints in a nodal frame (Nastran GRID CD with SPC/SPC1, Abaqus/CalculiX
+/// *TRANSFORM with *BOUNDARY): at each node of `nodes` the translation u and the rotation θ
+/// satisfy a_kᵀ u = 0 for each fixed local component k ∈ {0, 1, 2} and a_kᵀ θ = 0 for each fixed
+/// k + 3, with a_k the k-th row of `axes` (the local axes in global coordinates, orthonormal).
+/// The DofMap expresses the node in its free local components (dof/dof_map.hpp), so the
+/// constraint is exact (no penalty). A global support or a rigid link on the same node: see
+/// DofMap for what combines and what is an input error.
+struct SkewSupport {
+  std::string name;
+  std::vector<int> nodes;
+  Mat3 axes = Mat3::Identity();  ///< rows: local axes in global coordinates
+  std::array<bool, 6> fixed{{false, false, false, false, false, false}};  ///< local components
+};
+
 /// One entry of the `interface:` key: nodes where a reduced modal basis (reduction/) connects to a
 /// multibody model (suspension seats, equipment mounts) or is only read out (comfort points). The
 /// reader resolves the point reference (point_reference.hpp) to node indices.
@@ -135,19 +149,21 @@ struct Model {
   std::vector<Spring> springs;
   std::vector<RigidLink> rigid_links;
   std::vector<Support> supports;
-  std::vector<InterfacePoint> interface;  ///< `interface:` key; empty when absent
+  std::vector<SkewSupport> skew_supports;  ///< supports in a nodal frame (decks)
+  std::vector<InterfacePoint> interface;   ///< `interface:` key; empty when absent
   AnalysisSettings analysis;
 
   /// Index of the point mass named `name`, or -1.
   int find_point_mass(const std::string& name) const;
-  /// True when nothing ties the model to the ground (no supports, no grounded springs).
+  /// True when nothing ties the model to the ground (no supports, no skew supports, no grounded
+  /// springs).
   bool is_free_free() const;
 };
 
 /// Checks the whole model once before assembly and throws one InputError listing EVERY problem
 /// (entity names in each line): positive E, ν in (−1, 0.5), ρ ≥ 0, thickness > 0, section values,
 /// cell types of shell/beam groups, spring stiffness ≥ 0, masses ≥ 0 with a positive
-/// semi-definite inertia, link nodes distinct.
+/// semi-definite inertia, link nodes distinct, skew-support axes orthonormal and nodes in the mesh.
 void validate(const Model& model);
 
 }  // namespace carbody

@@ -67,7 +67,9 @@ ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const DofMap& dofs, const Eigen
                                const std::vector<std::string>& labels);
 
 /// The inverse for a set with six channels at every node of `mesh` (matched by node id): the
-/// reduced vectors x with x[e] = u(owner(e)) (DofMap::owner), one column per mode. Throws
+/// reduced vectors x with x[e] = u(owner(e)) (DofMap::owner), for a local equation of a skew
+/// support x[e] = a_kᵀ u (its axis, DofMap::direction, on the node's three DOFs of that kind),
+/// one column per mode. Throws
 /// InputError when a node or channel is missing.
 Eigen::MatrixXd reduced_mode_shapes(const ModeShapeSet& shapes, const Mesh& mesh,
                                     const DofMap& dofs);

@@ -10,8 +10,9 @@
 /// Interface DOFs are described in the reduced equations of the DofMap:
 ///  - free-interface: a unit nodal load on DOF (node, d) is the vector f = Tᵀ e with T the DofMap
 ///    terms, so dependent DOFs (RBE2 slaves, RBE3 reference nodes) work as well;
-///  - Craig–Bampton: the DOF must own its equation (DofStatus::Free); a dependent DOF is an input
-///    error (fix the link's independent node instead).
+///  - Craig–Bampton: the DOF must own its equation (DofStatus::Free); a dependent DOF or one in a
+///    skew support's frame (DofStatus::Skew) is an input error (fix the link's independent node
+///    instead, or use the free-interface method).
 /// Fixed and inactive DOFs carry no motion and are skipped (counted in `n_skipped_dofs`).
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/model/model.hpp>

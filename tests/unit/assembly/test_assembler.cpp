@@ -2,6 +2,7 @@
 // triangle is stored, and mass properties come out of the element sums.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <carbody/assembly/assembler.hpp>
 #include <carbody/assembly/element_loop.hpp>
@@ -63,13 +64,11 @@ Model small_frame() {
   return model;
 }
 
-}  // namespace
-
-TEST(Assembler, SparseReducedMatricesEqualDenseTransformedAssembly) {
-  const Model model = small_frame();
+/// The sparse reduced K and M of `model` against a dense Tᵀ K T with T from the DofMap's terms.
+void expect_dense_transformed_assembly(const Model& model, int n_equations) {
   const DofMap dofs(model, active_dofs(model));
   const AssembledSystem system = assemble(model, dofs, MassScheme::Consistent);
-  ASSERT_EQ(dofs.n_equations(), 12);  // node 1 clamped, node 4 dependent
+  ASSERT_EQ(dofs.n_equations(), n_equations);
 
   // Independent dense reference: full 24×24 K and M, then Tᵀ K T with T from the terms.
   const int n_full = 6 * model.mesh.n_nodes();
@@ -101,6 +100,25 @@ TEST(Assembler, SparseReducedMatricesEqualDenseTransformedAssembly) {
   for (int c = 0; c < system.K.outerSize(); ++c) {
     for (SparseMatrix::InnerIterator it(system.K, c); it; ++it) EXPECT_GE(it.row(), it.col());
   }
+}
+
+}  // namespace
+
+TEST(Assembler, SparseReducedMatricesEqualDenseTransformedAssembly) {
+  expect_dense_transformed_assembly(small_frame(), 12);  // node 1 clamped, node 4 dependent
+}
+
+TEST(Assembler, SkewSupportOnALinkMasterIsTheSameDenseTransformedAssembly) {
+  // Node 3 (the RBE2 master of node 4) held in a rotated frame: local translations 1 and rotation
+  // 6 fixed; the slave's terms resolve to the master's local equations.
+  Model model = small_frame();
+  SkewSupport skew;
+  skew.name = "skew";
+  skew.nodes = {2};
+  skew.axes = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  skew.fixed = {{true, false, false, false, false, true}};
+  model.skew_supports.push_back(skew);
+  expect_dense_transformed_assembly(model, 10);
 }
 
 TEST(Assembler, MassPropertiesFromElements) {

@@ -1,6 +1,7 @@
 // DofMap: supports removed, RBE2/RBE3 expressions, chains, conflicts, inactive DOFs.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <carbody/core/error.hpp>
 #include <carbody/dof/dof_map.hpp>
 
@@ -166,4 +167,151 @@ TEST(DofMap, InactiveDofsAreRemovedUnlessADependentNeedsThem) {
   EXPECT_EQ(dofs.n_equations(), 6);  // node 2 kept through the slave, node 1 inactive
   EXPECT_EQ(dofs.n_inactive(), 6);
   EXPECT_EQ(dofs.status(0, 0), DofStatus::Inactive);
+}
+
+namespace {
+
+/// A rotation with no axis along a global axis (30° about (1, 2, 3)): rows = the local axes.
+Mat3 skew_axes() {
+  return Eigen::AngleAxisd(kPi / 6.0, Vec3(1, 2, 3).normalized()).toRotationMatrix().transpose();
+}
+
+SkewSupport skew_support(int node, const std::array<bool, 6>& fixed) {
+  SkewSupport s;
+  s.name = "roller";
+  s.nodes = {node};
+  s.axes = skew_axes();
+  s.fixed = fixed;
+  return s;
+}
+
+std::string input_error_message(const Model& model) {
+  try {
+    DofMap dofs(model, all_active(model));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(DofMap, SkewSupportNumbersTheFreeLocalComponentsAndExpandGivesTheLocalAxes) {
+  Model model = three_nodes();
+  // Node 2: local translation 1 and local rotations 2, 3 fixed (a roller in a skew frame).
+  model.skew_supports.push_back(skew_support(1, {{true, false, false, false, true, true}}));
+  const DofMap dofs(model, all_active(model));
+  EXPECT_EQ(dofs.n_equations(), 18 - 3);
+  EXPECT_EQ(dofs.n_fixed(), 3);
+  EXPECT_EQ(dofs.n_local_equations(), 3);
+  EXPECT_EQ(dofs.n_equations() + dofs.n_fixed() + dofs.n_dependent() + dofs.n_inactive(), 18);
+  for (int d = 0; d < 6; ++d) EXPECT_EQ(dofs.status(1, d), DofStatus::Skew);
+  // Node by node: node 1's six, then node 2's local u2', u3', r1' (equations 6, 7, 8), node 3's.
+  const Mat3 axes = skew_axes();
+  const int expected_component[3] = {1, 2, 3};
+  for (int k = 0; k < 3; ++k) {
+    const int e = 6 + k;
+    EXPECT_TRUE(dofs.in_local_frame(e));
+    EXPECT_EQ(dofs.owner(e).first, 1);
+    EXPECT_EQ(dofs.owner(e).second, expected_component[k]);
+    const int row = expected_component[k] % 3;
+    EXPECT_TRUE(dofs.direction(e).isApprox(axes.row(row).transpose(), 1e-15));
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(dofs.n_equations());
+    unit(e) = 1.0;
+    const Eigen::VectorXd u = dofs.expand(unit);
+    const int part = expected_component[k] < 3 ? 0 : 3;
+    EXPECT_TRUE(u.segment<3>(6 + part).isApprox(axes.row(row).transpose(), 1e-15));
+    EXPECT_EQ(u.segment<3>(6 + 3 - part).norm(), 0.0);
+    EXPECT_EQ(u.head<6>().norm() + u.tail<6>().norm(), 0.0);
+  }
+  EXPECT_STREQ(dofs.component_name(6), "u2'");
+  EXPECT_STREQ(dofs.component_name(8), "r1'");
+  EXPECT_FALSE(dofs.in_local_frame(0));
+  EXPECT_STREQ(dofs.component_name(9), "ux");
+  EXPECT_EQ(dofs.owner(9).first, 2);
+  // The fixed local direction has no motion in any expanded vector: a_0ᵀ u = 0, a_1ᵀ θ = 0.
+  const Eigen::VectorXd u = dofs.expand(Eigen::VectorXd::Ones(dofs.n_equations()));
+  EXPECT_NEAR(axes.row(0).dot(u.segment<3>(6)), 0.0, 1e-15);
+  EXPECT_NEAR(axes.row(1).dot(u.segment<3>(9)), 0.0, 1e-15);
+  EXPECT_NEAR(axes.row(2).dot(u.segment<3>(9)), 0.0, 1e-15);
+}
+
+TEST(DofMap, SkewSupportFixingAllThreeOfAKindIsFixedAndAFreeKindStaysGlobal) {
+  Model model = three_nodes();
+  model.skew_supports.push_back(skew_support(0, {{true, true, true, false, false, false}}));
+  const DofMap dofs(model, all_active(model));
+  EXPECT_EQ(dofs.n_equations(), 15);
+  EXPECT_EQ(dofs.n_fixed(), 3);
+  EXPECT_EQ(dofs.n_local_equations(), 0);
+  EXPECT_EQ(dofs.status(0, 0), DofStatus::Fixed);
+  EXPECT_EQ(dofs.status(0, 3), DofStatus::Free);
+}
+
+TEST(DofMap, RigidLinkMasterInASkewFrameResolvesToTheLocalEquations) {
+  Model model = three_nodes();
+  model.skew_supports.push_back(skew_support(1, {{true, false, false, false, false, false}}));
+  RigidLink link;
+  link.name = "arm";
+  link.master = 1;
+  link.nodes = {2};  // r = (0, 2, 0)
+  model.rigid_links.push_back(link);
+  const DofMap dofs(model, all_active(model));
+  EXPECT_EQ(dofs.n_equations(), 6 + 5);
+  // Slave ux = master ux − 2 θz: the first local equation (u2') enters with a_1x.
+  const Mat3 axes = skew_axes();
+  const int e = 9;  // node 2's rx, ry, rz (global) are 6-8, then its u2'
+  ASSERT_TRUE(dofs.in_local_frame(e));
+  EXPECT_NEAR(coefficient(dofs, 2, 0, e), axes(1, 0), 1e-15);
+  EXPECT_NEAR(coefficient(dofs, 2, 2, e), axes(1, 2), 1e-15);
+  // The master's rotations are global (nothing fixed there): θz enters ux with −2.
+  EXPECT_NEAR(coefficient(dofs, 2, 0, equation_of(dofs, 1, 5)), -2.0, 1e-15);
+}
+
+TEST(DofMap, SkewSupportConflictsAreInputErrorsNamingTheEntities) {
+  Model model = three_nodes();
+  model.skew_supports.push_back(skew_support(1, {{true, false, false, false, false, false}}));
+  // A global support fixing ux, which the free local axes have parts along.
+  Support s;
+  s.name = "ground";
+  s.nodes = {1};
+  s.fixed[0] = true;
+  model.supports = {s};
+  std::string message = input_error_message(model);
+  EXPECT_NE(message.find("'ground'"), std::string::npos) << message;
+  EXPECT_NE(message.find("'roller'"), std::string::npos) << message;
+  // Compatible: the global support fixes all three translations too.
+  model.supports[0].fixed = {{true, true, true, false, false, false}};
+  EXPECT_EQ(DofMap(model, all_active(model)).n_equations(), 15);
+  // A global support along a local axis is that local component.
+  model.skew_supports[0].axes = Mat3::Identity();
+  model.supports[0].fixed = {{false, true, false, false, false, false}};
+  EXPECT_EQ(DofMap(model, all_active(model)).n_equations(), 16);
+  // A skew-supported slave.
+  model.supports.clear();
+  model.skew_supports[0].axes = skew_axes();
+  RigidLink link;
+  link.name = "arm";
+  link.master = 0;
+  link.nodes = {1};
+  model.rigid_links = {link};
+  message = input_error_message(model);
+  EXPECT_NE(message.find("'arm'"), std::string::npos) << message;
+  EXPECT_NE(message.find("'roller'"), std::string::npos) << message;
+  // Two frames at one node.
+  model.rigid_links.clear();
+  model.skew_supports.push_back(skew_support(1, {{false, true, false, false, false, false}}));
+  model.skew_supports[1].axes = Mat3::Identity();
+  EXPECT_THROW(DofMap(model, all_active(model)), InputError);
+}
+
+TEST(DofMap, LocalEquationsWithoutStiffnessOrMassAreInactive) {
+  Model model = three_nodes();
+  model.skew_supports.push_back(skew_support(1, {{false, false, false, true, false, false}}));
+  std::vector<char> active = all_active(model);
+  for (int d = 3; d < 6; ++d) active[6 * 1 + d] = 0;  // node 2's rotations: no element
+  const DofMap dofs(model, active);
+  EXPECT_EQ(dofs.n_equations(), 15);
+  EXPECT_EQ(dofs.n_inactive(), 2);
+  EXPECT_EQ(dofs.n_fixed(), 1);
+  EXPECT_EQ(dofs.n_local_equations(), 0);
 }
