@@ -140,6 +140,26 @@ class Bindings(unittest.TestCase):
         with self.assertRaises(carbody.InputError):
             carbody.load_model(self.beam, units="mm-t-s")  # YAML models are SI
 
+    def test_skew_support_is_exact(self):
+        # The mass of test_deck_in_millimetres held in a *TRANSFORM frame turned 30 degrees about z,
+        # free only along its local x' = (cos 30, sin 30, 0): the axial spring sees the x part of
+        # that motion, k_eff = k cos^2 30, f = sqrt(k cos^2 30 / m)/2pi, exactly (no penalty).
+        c, s = math.cos(math.pi / 6), math.sin(math.pi / 6)
+        deck = ("*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n*NSET, NSET=TIP\n2\n"
+                "*TRANSFORM, NSET=TIP, TYPE=R\n{c:.17g}, {s:.17g}, 0, {ms:.17g}, {c:.17g}, 0\n"
+                "*ELEMENT, TYPE=SPRINGA, ELSET=K\n1, 1, 2\n*ELEMENT, TYPE=MASS, ELSET=M\n2, 2\n"
+                "*SPRING, ELSET=K\n\n4e4\n*MASS, ELSET=M\n2.5\n*BOUNDARY\n1, 1, 6\n2, 2, 6\n"
+                "*STEP\n*FREQUENCY\n1\n*END STEP\n").format(c=c, s=s, ms=-s)
+        model = carbody.load_model(self.write_yaml("skew.inp", deck))
+        supports = model.skew_supports
+        self.assertEqual(len(supports), 1)
+        self.assertEqual(supports[0]["nodes"], [2])
+        self.assertEqual(supports[0]["fixed"], [False, True, True, True, True, True])
+        np.testing.assert_allclose(supports[0]["axes"][0], [c, s, 0], atol=1e-15)
+        solution = carbody.solve(model)
+        expected = math.sqrt(4e4 * c * c / 2.5) / (2 * math.pi)
+        np.testing.assert_allclose(solution.frequencies, [expected], rtol=1e-12)
+
     def test_free_free_beam_against_euler_bernoulli(self):
         model = carbody.load_model(self.beam)
         solution = carbody.solve(model, fmax=0.999 * bending_hz(7.85320462, IY))
