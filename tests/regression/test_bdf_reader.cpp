@@ -72,8 +72,7 @@ const Support* support_fixing(const Model& model, int node, int dof) {
   return nullptr;
 }
 
-/// A two-bar frame so that grids have stiffness (validate() needs an element, SPC penalties a
-/// scale).
+/// A two-bar frame so that grids have stiffness (validate() needs an element).
 const char* kBar = "MAT1,1,2.1+11,,.3,7850.\nPBAR,1,1,1.-4,1.-8,1.-8,2.-8\n";
 
 }  // namespace

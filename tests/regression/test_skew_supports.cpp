@@ -12,9 +12,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <carbody/core/error.hpp>
+#include <carbody/io/inp_writer.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 using namespace carbody;
 
@@ -157,4 +160,54 @@ TEST(SkewSupports, ALocalEquationCountsAsFixedAndFreeInTheSummary) {
   // fixes its local u2', u3' and keeps u1' and its rotations.
   EXPECT_EQ(outcome.n_equations, 25 * 6 - 6);
   EXPECT_EQ(outcome.n_fixed_dofs, 6);
+}
+
+namespace {
+
+std::string validate_message(const Model& model) {
+  try {
+    validate(model);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SkewSupports, ValidateReportsAxesNodesAndTwoFramesAtANode) {
+  const Mat3 R = Eigen::AngleAxisd(0.5, Vec3(0, 1, 1).normalized()).toRotationMatrix();
+  Model model = simply_supported_beam(R, true);
+  EXPECT_EQ(validate_message(model), "");
+  model.skew_supports[0].axes(0, 0) += 1e-3;   // no longer orthonormal
+  model.skew_supports[1].nodes.push_back(99);  // not in the mesh
+  SkewSupport other = model.skew_supports[1];
+  other.name = "other";
+  other.nodes = {kElements};
+  other.axes = Mat3::Identity();  // a second frame at the roller's node
+  model.skew_supports.push_back(other);
+  const std::string message = validate_message(model);
+  EXPECT_NE(message.find("skew support 'pin': axes are not orthonormal"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("skew support 'roller': node index 99 is not in the mesh"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("skew support 'other': node 25 is also in skew support 'roller'"),
+            std::string::npos)
+      << message;
+}
+
+TEST(SkewSupports, ExportWritesTransformAndBoundaryAndRefusesASpringAtTheNode) {
+  const Mat3 R = Eigen::AngleAxisd(0.5, Vec3(0, 1, 1).normalized()).toRotationMatrix();
+  Model model = simply_supported_beam(R, true);
+  std::ostringstream out;
+  write_inp(model, out, {});
+  EXPECT_NE(out.str().find("*TRANSFORM, NSET=SKEW_ROLLER, TYPE=R"), std::string::npos) << out.str();
+  Spring spring;
+  spring.name = "grounded";
+  spring.node_a = kElements;
+  spring.stiffness(0) = 1e3;
+  model.springs.push_back(spring);
+  std::ostringstream refused;
+  EXPECT_THROW(write_inp(model, refused, {}), InputError);
 }
