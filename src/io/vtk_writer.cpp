@@ -1,8 +1,10 @@
 #include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
+#include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -550,6 +552,22 @@ void phase_steps(int steps, std::vector<double>& phase, std::vector<int>& canoni
   }
 }
 
+/// Drops what VTK caches in the vtkInformation of a grid's arrays (value ranges, computed while
+/// a file is written): vtkXMLWriter writes those keys into the next file of the same grid, so a
+/// thread's second step file would differ in layout from its first. Cleared before every write,
+/// each step file is what a fresh grid gives, whichever thread writes it.
+void forget_cached_array_information(vtkUnstructuredGrid* grid) {
+  grid->GetPoints()->GetData()->GetInformation()->Clear();
+  for (vtkFieldData* data :
+       {static_cast<vtkFieldData*>(grid->GetPointData()),
+        static_cast<vtkFieldData*>(grid->GetCellData()), grid->GetFieldData()}) {
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a) {
+      if (vtkAbstractArray* array = data->GetAbstractArray(a); array && array->HasInformation())
+        array->GetInformation()->Clear();
+    }
+  }
+}
+
 /// Step files: one job per (mode, distinct phase), spread over the hardware threads. Each
 /// thread writes from its own deep copy of the step grid (points, cells, cell data), with its own
 /// writer: the files are independent, and zlib compression of 9 files per mode is most of the
@@ -591,6 +609,7 @@ void write_step_files(const Mesh& mesh, const CellTable& cells, const ModeTable&
         step_field->AddArray(int_array("mode_number", {i + 1}));
         step_field->AddArray(double_array("frequency_hz", {frequencies[i]}));
         step_field->AddArray(double_array("phase_factor", {phase[k]}));
+        forget_cached_array_information(grid);
         write_grid_atomically(grid,
                               (anim_directory / step_file_name(i, k, n_modes, steps)).string(),
                               Compression::LZ4);

@@ -29,8 +29,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "../support/msh_writer.hpp"
 
@@ -439,6 +441,35 @@ TEST(VtkOutput, ModesFileIsZlibAndAnimationStepsAreLz4) {
     ++step_files;
   }
   EXPECT_GT(step_files, 0);
+}
+
+// The XML part of a .vtu (up to its appended binary data) with every quoted value and every
+// digit blanked and the padding collapsed: what is left is the file's layout (elements, attributes,
+// information keys).
+std::string vtu_layout(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = text.substr(0, text.find("<AppendedData"));
+  text = std::regex_replace(text, std::regex(R"("[^"]*")"), "\"\"");
+  text = std::regex_replace(text, std::regex("[0-9]"), "");
+  return std::regex_replace(text, std::regex(R"(\s+)"), " ");  // values are padded to a width
+}
+
+TEST(VtkOutput, EveryAnimationStepFileHasOneLayoutWhicheverThreadWritesIt) {
+  // The step files are spread over the hardware threads, each reusing one grid (vtk_writer.cpp):
+  // a grid's cached array ranges must not reach the next file it writes.
+  const Solved& s = solved();
+  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  const std::string dir = fresh_directory("vtk_step_layout");
+  write_mode_files(dir, s.model, s.outcome, nullptr);
+  std::vector<fs::path> steps;
+  for (const auto& entry : fs::directory_iterator(fs::path(dir) / "modes_anim"))
+    steps.push_back(entry.path());
+  std::sort(steps.begin(), steps.end());
+  ASSERT_GT(steps.size(), 2 * std::thread::hardware_concurrency());  // threads write several
+  const std::string first = vtu_layout(steps.front());
+  EXPECT_EQ(first.find("InformationKey"), std::string::npos);
+  for (const fs::path& step : steps) EXPECT_EQ(vtu_layout(step), first) << step;
 }
 
 TEST(VtkOutput, OptionsAndStaleFilesOfAnEarlierRun) {
