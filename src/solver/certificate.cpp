@@ -21,6 +21,19 @@ bool same_eigenvalue(const EigenPairs& pairs, Index upper, double sigma) {
   return upper_value - lower_value <= kClusterRelativeGap * scale;
 }
 
+/// A Sturm count that disagrees with the `found` modes below ω (`where` and the frequency say
+/// which point, e.g. "below" 3.16 Hz): the failure message, the number of missing modes and the
+/// verdict (more counted than found: Missing; fewer: Contradiction).
+Verdict sturm_mismatch(Certifier& c, Index found, const char* where, double frequency_hz_value,
+                       int count) {
+  std::ostringstream message;
+  message << "Sturm mismatch: " << found << " modes found " << where << " " << frequency_hz_value
+          << " Hz, Sturm count " << count << ".";
+  c.failure = message.str();
+  c.missing = count - found;
+  return count > found ? Verdict::Missing : Verdict::Contradiction;
+}
+
 /// A band: the modes found up to ω²_high (`below_top` of them) must number ν(ω²_high).
 Verdict certify_band(Certifier& c, Index below_top) {
   // Band: the modes found up to ω²_high must number ν(ω²_high).
@@ -41,12 +54,7 @@ Verdict certify_band(Certifier& c, Index below_top) {
   c.certified_count = band_count;
   c.band_bound = true;
   if (below_top == band_count) return Verdict::Certified;
-  std::ostringstream message;
-  message << "Sturm mismatch: " << below_top << " modes found with f <= " << c.plan.f_high_hz()
-          << " Hz, Sturm count " << band_count << ".";
-  c.failure = message.str();
-  c.missing = band_count - below_top;
-  return below_top < band_count ? Verdict::Missing : Verdict::Contradiction;
+  return sturm_mismatch(c, below_top, "with f <=", c.plan.f_high_hz(), band_count);
 }
 
 /// Every mode of the model is wanted: there is no gap above the last one; the count at +∞ is n
@@ -97,12 +105,7 @@ Verdict certify_above_cluster(Certifier& c, const EigenPairs& pairs, double sigm
                "): the count is taken above it and the modes asked for are reported.";
     return Verdict::Certified;
   }
-  std::ostringstream message;
-  message << "Sturm mismatch: " << top << " modes found below " << frequency_hz(midpoint)
-          << " Hz, Sturm count " << above.negative_pivots << ".";
-  c.failure = message.str();
-  c.missing = above.negative_pivots - top;
-  return above.negative_pivots > top ? Verdict::Missing : Verdict::Contradiction;
+  return sturm_mismatch(c, top, "below", frequency_hz(midpoint), above.negative_pivots);
 }
 
 /// The count in the gap above mode k (k_max, or below the repeated eigenvalue a cap splits).
@@ -129,12 +132,7 @@ Verdict certify_in_gap(Certifier& c, const EigenPairs& pairs, Index k) {
     }
     return Verdict::Certified;
   }
-  std::ostringstream message;
-  message << "Sturm mismatch: " << k << " modes found below " << frequency_hz(midpoint)
-          << " Hz, Sturm count " << mid_count.negative_pivots << ".";
-  c.failure = message.str();
-  c.missing = mid_count.negative_pivots - k;
-  return mid_count.negative_pivots > k ? Verdict::Missing : Verdict::Contradiction;
+  return sturm_mismatch(c, k, "below", frequency_hz(midpoint), mid_count.negative_pivots);
 }
 
 }  // namespace
@@ -215,6 +213,23 @@ void describe_certified(std::ostringstream& message, const BandPlan& plan,
   if (plan.count_low > 0)
     message << " " << plan.count_low << " modes below " << plan.f_low_hz()
             << " Hz (Sturm count) are not reported.";
+}
+
+ModalSlice whole_band_slice(const ModalResult& result, const Certifier& certifier, double sigma,
+                            Index kept, const char* factorization, long n_solves) {
+  ModalSlice slice;
+  slice.shift_omega2 = sigma;
+  slice.lower_omega2 = sigma;
+  slice.upper_omega2 = certifier.certified_shift;
+  slice.sturm_upper = certifier.certified_count;
+  slice.n_modes = static_cast<int>(kept);
+  slice.factorization = factorization;
+  slice.n_runs = result.n_attempts;
+  slice.n_requested = result.n_requested;
+  slice.n_solves = n_solves;
+  slice.factorize_seconds = result.timings.factorize;
+  slice.lanczos_seconds = result.timings.lanczos;
+  return slice;
 }
 
 }  // namespace carbody::modal_detail

@@ -62,6 +62,13 @@ struct Certifier {
 void record_certificate(ModalResult& result, const BandPlan& plan, const Certifier& certifier,
                         Verdict verdict);
 
+/// The record of a single-shift solve as one slice ("the whole band at σ"): its shift, the
+/// certificate's point and count, the `kept` modes, the factorisation's name, the attempts and
+/// requested pairs, `n_solves` operator applications and the result's factorisation and Krylov
+/// seconds.
+ModalSlice whole_band_slice(const ModalResult& result, const Certifier& certifier, double sigma,
+                            Index kept, const char* factorization, long n_solves);
+
 /// The status and message of a single-shift result from the certificate's verdict: certified
 /// (describe_certified), or a mismatch / non-convergence naming the failure and the attempts.
 void describe_outcome(std::ostringstream& message, ModalResult& result, const BandPlan& plan,

@@ -359,19 +359,8 @@ ModalResult finish_single_shift(SingleShift& s, EigenPairs& accepted, const Cert
   mass_normalise(s.M, result.modes);
   compute_modal_residuals(s.K, s.M, result);
   if (!s.used_dense) {
-    ModalSlice slice;  // the whole band as one slice of the CHOLMOD factor at σ
-    slice.shift_omega2 = s.sigma;
-    slice.lower_omega2 = s.sigma;
-    slice.upper_omega2 = certifier.certified_shift;
-    slice.sturm_upper = certifier.certified_count;
-    slice.n_modes = static_cast<int>(kept);
-    slice.factorization = "cholmod_llt";
-    slice.n_runs = result.n_attempts;
-    slice.n_requested = result.n_requested;
-    slice.n_solves = s.inverse.n_solves();
-    slice.factorize_seconds = result.timings.factorize;
-    slice.lanczos_seconds = result.timings.lanczos;
-    result.slices.push_back(slice);
+    result.slices.push_back(
+        whole_band_slice(result, certifier, s.sigma, kept, "cholmod_llt", s.inverse.n_solves()));
   }
 
   std::ostringstream message;

@@ -599,18 +599,8 @@ ModalResult solve_modal_distributed(const DistributedPencil& pencil, const Modal
   result.max_residual = kept > 0 ? result.relative_residual.maxCoeff() : 0.0;
   result.max_shift_invert_residual = kept > 0 ? result.shift_invert_residual.maxCoeff() : 0.0;
   result.timings.verification += seconds_since(verify_start);
-  ModalSlice slice;  // the whole band as one slice of the factor at σ
-  slice.shift_omega2 = sigma;
-  slice.lower_omega2 = sigma;
-  slice.upper_omega2 = certifier.certified_shift;
-  slice.sturm_upper = certifier.certified_count;
-  slice.n_modes = static_cast<int>(kept);
-  slice.factorization = "mumps_distributed";
-  slice.n_runs = result.n_attempts;
-  slice.n_requested = result.n_requested;
-  slice.n_solves = n_solves;
-  slice.lanczos_seconds = result.timings.lanczos;
-  result.slices.push_back(slice);
+  result.slices.push_back(
+      whole_band_slice(result, certifier, sigma, kept, "mumps_distributed", n_solves));
 
   std::ostringstream message;
   describe_outcome(message, result, plan, certifier, verdict, kept, n, last_run_converged);
