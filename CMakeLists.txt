@@ -92,7 +92,10 @@ add_library(carbody_core
   src/core/json_file.cpp
   src/core/huge_pages.cpp
   src/core/modal_request.cpp
+  src/core/modal_outcome.cpp
   src/core/modal_result.cpp
+  src/core/mode_shape_set.cpp
+  src/core/mode_quantities.cpp
   src/core/output_registry.cpp
   src/core/limits.cpp
   src/core/process_memory.cpp
@@ -228,7 +231,7 @@ add_library(carbody_io
   src/io/test_modes_csv.cpp
 )
 add_library(carbody::io ALIAS carbody_io)
-target_link_libraries(carbody_io PUBLIC carbody_assembly carbody_post carbody_quality
+target_link_libraries(carbody_io PUBLIC carbody_assembly carbody_quality
                       PRIVATE Gmsh::Gmsh carbody_yaml nlohmann_json::nlohmann_json VTK::IOXML VTK::CommonCore
                               VTK::CommonDataModel Threads::Threads carbody_warnings)
 

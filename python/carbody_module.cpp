@@ -95,11 +95,9 @@ struct Solution {
     const int n_modes = outcome.modal.n_modes(), n_nodes = outcome.n_nodes;
     py::array_t<double> array({n_modes, n_nodes, 6});
     auto view = array.mutable_unchecked<3>();
-    for (int k = 0; k < n_modes; ++k) {
-      const Eigen::VectorXd full = outcome.dofs->expand(outcome.modal.modes.col(k));
+    for (int k = 0; k < n_modes; ++k)
       for (int n = 0; n < n_nodes; ++n)
-        for (int d = 0; d < 6; ++d) view(k, n, d) = full(6 * n + d);
-    }
+        for (int d = 0; d < 6; ++d) view(k, n, d) = outcome.nodal(n, d, k);
     return array;
   }
 };
@@ -131,7 +129,8 @@ Solution solve(const Model& model, std::optional<int> modes, std::optional<doubl
   solution.model = std::move(request);
   // The CLI's exit code 3 and its message ("carbody: <status>: <message>").
   if (check && !solution.outcome.ok())
-    throw NumericalError(solution.outcome.status + ": " + solution.outcome.message);
+    throw NumericalError(std::string(to_string(solution.outcome.status)) + ": " +
+                         solution.outcome.message);
   return solution;
 }
 
@@ -478,7 +477,8 @@ PYBIND11_MODULE(carbody, m) {
       "in-lbf-s (converted to SI)");
 
   py::class_<Solution>(m, "Solution", "modes certified by Sturm counts (carbody solve)")
-      .def_property_readonly("status", [](const Solution& s) { return s.outcome.status; })
+      .def_property_readonly(
+          "status", [](const Solution& s) { return std::string(to_string(s.outcome.status)); })
       .def_property_readonly("ok", [](const Solution& s) { return s.outcome.ok(); })
       .def_property_readonly("message", [](const Solution& s) { return s.outcome.message; })
       .def_property_readonly(

@@ -54,6 +54,11 @@ carbody_add_gtest(test_io LABEL unit
   SOURCES unit/io/test_writer_registry.cpp
   LIBS carbody::pipeline)
 
+# The writers of solve from a hand-built plain result (core/modal_outcome.hpp): io alone.
+carbody_add_gtest(test_io_plain LABEL unit
+  SOURCES unit/io/test_plain_result.cpp
+  LIBS carbody::io nlohmann_json::nlohmann_json)
+
 carbody_add_gtest(test_gmsh_session LABEL regression
   SOURCES regression/test_gmsh_session.cpp
   LIBS carbody::io carbody::core Gmsh::Gmsh)

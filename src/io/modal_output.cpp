@@ -58,7 +58,7 @@ nlohmann::json summary_json(const SolveOutcome& o) {
   json j;
   j["model_file"] = o.model_file;
   j["units"] = {{"input", o.input_units}, {"results", "SI"}};
-  j["status"] = o.status;
+  j["status"] = to_string(o.status);
   j["message"] = o.message;
   j["modes_found"] = o.modal.n_modes();
   j["sturm_count"] = o.modal.sturm_count;
@@ -221,7 +221,8 @@ void print_mode_table(std::ostream& out, const SolveOutcome& o) {
         << std::scientific << std::setprecision(1)
         << (i < r.relative_residual.size() ? r.relative_residual(i) : NAN) << std::fixed << "\n";
   }
-  out << "\n  status: " << o.status << (o.message.empty() ? "" : " - " + o.message) << "\n";
+  out << "\n  status: " << to_string(o.status) << (o.message.empty() ? "" : " - " + o.message)
+      << "\n";
   out.unsetf(std::ios::floatfield);
 }
 

@@ -100,6 +100,29 @@ void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHea
   });
 }
 
+ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const Eigen::MatrixXd& nodal_modes,
+                               const std::vector<double>& frequency_hz,
+                               const std::vector<std::string>& labels) {
+  CARBODY_REQUIRE(
+      static_cast<Eigen::Index>(frequency_hz.size()) == nodal_modes.cols() &&
+          nodal_modes.rows() == static_cast<Eigen::Index>(kDofsPerNode) * mesh.n_nodes(),
+      "nodal mode shapes: " << frequency_hz.size() << " frequencies for " << nodal_modes.cols()
+                            << " modes of " << nodal_modes.rows() << " values, " << mesh.n_nodes()
+                            << " nodes");
+  ModeShapeSet shapes;
+  shapes.source = "FE modes";
+  for (int node = 0; node < mesh.n_nodes(); ++node) {
+    const int p = shapes.add_point(mesh.node_id(node), mesh.coordinates(node));
+    for (int d = 0; d < kDofsPerNode; ++d) shapes.add_channel(p, Vec3::Unit(d % 3), d >= 3);
+  }
+  shapes.values = nodal_modes;  // channel 6·node + d is row 6·node + d
+  shapes.frequency_hz = frequency_hz;
+  shapes.damping_ratio.assign(frequency_hz.size(), 0.0);
+  shapes.labels = labels;
+  shapes.labels.resize(frequency_hz.size());
+  return shapes;
+}
+
 void write_uff_modes(const std::string& path, const Model& model, const SolveOutcome& outcome) {
   std::vector<double> frequencies;
   std::vector<std::string> labels;
@@ -107,9 +130,8 @@ void write_uff_modes(const std::string& path, const Model& model, const SolveOut
     frequencies.push_back(frequency_hz(outcome.modal.omega2(m)));
     labels.push_back(m < static_cast<int>(outcome.labels.size()) ? outcome.labels[m].text() : "");
   }
-  CARBODY_REQUIRE(outcome.dofs, path << ": the solve outcome has no DofMap");
   const ModeShapeSet shapes =
-      nodal_mode_shapes(model.mesh, *outcome.dofs, outcome.modal.modes, frequencies, labels);
+      nodal_mode_shapes(model.mesh, outcome.nodal_modes, frequencies, labels);
   write_uff(path, shapes, {model.source, "mass-normalised modes (phi^T M phi = 1), SI: m, rad"});
 }
 

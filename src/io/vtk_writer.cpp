@@ -342,15 +342,14 @@ void check_inputs(const Model& model, const SolveOutcome& outcome,
   const Mesh& mesh = model.mesh;
   const ModalResult& modal = outcome.modal;
   const int n_nodes = mesh.n_nodes();
-  const int n_modes = static_cast<int>(modal.modes.cols());
+  const int n_modes = static_cast<int>(outcome.nodal_modes.cols());
   CARBODY_REQUIRE(modal.omega2.size() == n_modes, "VTK output: " << modal.omega2.size()
                                                                  << " eigenvalues for " << n_modes
-                                                                 << " mode vectors");
-  CARBODY_REQUIRE(n_modes == 0 || outcome.dofs,
-                  "VTK output: the solve outcome has modes but no DofMap");
-  CARBODY_REQUIRE(!outcome.dofs || outcome.dofs->n_nodes() == n_nodes,
-                  "VTK output: the DofMap has " << outcome.dofs->n_nodes() << " nodes, the mesh "
-                                                << n_nodes << " (outcome of another model?)");
+                                                                 << " mode shapes");
+  CARBODY_REQUIRE(n_modes == 0 || outcome.nodal_modes.rows() == kDofsPerNode * n_nodes,
+                  "VTK output: the mode shapes have " << outcome.nodal_modes.rows()
+                                                      << " rows, the mesh " << n_nodes
+                                                      << " nodes (outcome of another model?)");
   CARBODY_REQUIRE(options.phase_steps >= 2,
                   "VTK output: phase_steps must be at least 2, got " << options.phase_steps);
   CARBODY_REQUIRE(options.max_animated_modes >= 0,
@@ -412,7 +411,7 @@ ModeTable add_mode_arrays(const Mesh& mesh, const SolveOutcome& outcome, int n_a
                           const VtkOutputOptions& options, vtkPointData* point_data) {
   const ModalResult& modal = outcome.modal;
   const int n_nodes = mesh.n_nodes();
-  const int n_modes = static_cast<int>(modal.modes.cols());
+  const int n_modes = static_cast<int>(outcome.nodal_modes.cols());
   const double diagonal = model_diagonal(mesh);
   ModeTable table;
   table.animated.resize(3 * static_cast<Eigen::Index>(n_nodes), n_animated);
@@ -423,10 +422,7 @@ ModeTable add_mode_arrays(const Mesh& mesh, const SolveOutcome& outcome, int n_a
   table.bases.resize(n_modes);
   table.names.resize(n_modes);
   for (int i = 0; i < n_modes; ++i) {
-    const Eigen::VectorXd nodal = outcome.dofs->expand(modal.modes.col(i));
-    CARBODY_REQUIRE(nodal.size() == static_cast<Eigen::Index>(kDofsPerNode) * n_nodes,
-                    "VTK output: mode " << i + 1 << " expands to " << nodal.size()
-                                        << " values, expected " << kDofsPerNode * n_nodes);
+    const Eigen::VectorXd nodal = outcome.nodal_modes.col(i);
     const DisplayScale scale = display_scale(nodal, n_nodes, diagonal);
     table.omega2[i] = modal.omega2(i);
     table.frequencies[i] = frequency_hz(table.omega2[i]);
@@ -457,7 +453,7 @@ ModeTable add_mode_arrays(const Mesh& mesh, const SolveOutcome& outcome, int n_a
 void add_field_data(const Model& model, const SolveOutcome& outcome, const ModeTable& table,
                     bool with_quality, vtkFieldData* field_data) {
   const Mesh& mesh = model.mesh;
-  const int n_modes = static_cast<int>(outcome.modal.modes.cols());
+  const int n_modes = static_cast<int>(outcome.nodal_modes.cols());
   field_data->AddArray(int_array("mode_number", table.mode_numbers));
   field_data->AddArray(double_array("frequencies_hz", table.frequencies));
   field_data->AddArray(double_array("omega2", table.omega2));
@@ -508,7 +504,7 @@ void add_field_data(const Model& model, const SolveOutcome& outcome, const ModeT
                                      "eigenvector (phi^T M phi = 1); max |translation| = 1 "
                                      "over the model (max |rotation| = 1 where scale_basis = 1); "
                                      "rotations use the same factor"}));
-  field_data->AddArray(string_array("solve_status", {outcome.status}));
+  field_data->AddArray(string_array("solve_status", {to_string(outcome.status)}));
   field_data->AddArray(
       string_array("model_file", {outcome.model_file.empty() ? model.source : outcome.model_file}));
   field_data->AddArray(
@@ -639,7 +635,7 @@ void write_mode_files(const std::string& out_dir, const Model& model, const Solv
                       const quality::QualityReport* quality, const VtkOutputOptions& options) {
   check_inputs(model, outcome, quality, options);
   const Mesh& mesh = model.mesh;
-  const int n_modes = static_cast<int>(outcome.modal.modes.cols());
+  const int n_modes = static_cast<int>(outcome.nodal_modes.cols());
 
   std::error_code error;
   const fs::path directory(out_dir);

@@ -46,9 +46,9 @@ double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 SolveOutcome solve_or_fail(const Model& model, const std::string& what, bool verbose) {
   SolveOutcome outcome = solve_model(model, verbose);
-  CARBODY_REQUIRE(outcome.ok() || outcome.status == "rigid_mode_mismatch",
-                  model.source << ": DVA (FE): the " << what << " solve failed: " << outcome.status
-                               << ": " << outcome.message);
+  CARBODY_REQUIRE(outcome.ok() || outcome.status == SolveStatus::RigidModeMismatch,
+                  model.source << ": DVA (FE): the " << what << " solve failed: "
+                               << to_string(outcome.status) << ": " << outcome.message);
   return outcome;
 }
 
@@ -57,7 +57,7 @@ FeConfiguration configuration(const std::string& name, SolveOutcome outcome,
   FeConfiguration config{name, std::move(outcome), {}};
   const ModalResult& modal = config.outcome.modal;
   for (int j = 0; j < modal.n_modes(); ++j) {
-    const Eigen::VectorXd nodal = config.outcome.dofs->expand(modal.modes.col(j));
+    const Eigen::VectorXd nodal = config.outcome.nodal_modes.col(j);
     config.mac.push_back(mac(body_translations(nodal, body_nodes), target));
   }
   return config;
@@ -259,7 +259,7 @@ std::string fe_dva_json_text(const FeDvaReport& report, const std::string& direc
                                      : ""},
                        {"mac_target", config.mac[j]}});
     }
-    configurations[config.name] = {{"status", config.outcome.status}, {"modes", modes}};
+    configurations[config.name] = {{"status", to_string(config.outcome.status)}, {"modes", modes}};
   }
   summary["configurations"] = configurations;
   return json_text(summary);
@@ -412,8 +412,7 @@ FeDvaReport analyse_fe_dva(const Model& model, const FeDvaSettings& settings) {
   CARBODY_REQUIRE(report.target_frequency_hz > 0.0,
                   model.source << ": DVA (FE): mode " << report.target_mode + 1
                                << " is a rigid-body mode; choose a flexible one");
-  const Eigen::VectorXd target_nodal =
-      bare_outcome.dofs->expand(bare_outcome.modal.modes.col(report.target_mode));
+  const Eigen::VectorXd target_nodal = bare_outcome.nodal_modes.col(report.target_mode);
 
   std::vector<AbsorberDesign> designs;
   for (const auto& item : report.items) {

@@ -8,7 +8,9 @@
 #include <carbody/io/inp_reader.hpp>
 #include <carbody/io/model_file.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
+#include <carbody/post/mass_properties.hpp>
 #include <carbody/post/modal_quantities.hpp>
+#include <carbody/post/mode_labels.hpp>
 #include <carbody/post/rigid_basis.hpp>
 #include <carbody/quality/quality_output.hpp>
 #include <carbody/solver/modal_solver.hpp>
@@ -81,6 +83,15 @@ Model read_model(const std::string& path, const std::string& units) {
   return {};
 }
 
+void expand_modes(const DofMap& dofs, SolveOutcome& outcome) {
+  Eigen::MatrixXd& modes = outcome.modal.modes;
+  outcome.nodal_modes.resize(static_cast<Eigen::Index>(kDofsPerNode) * dofs.n_nodes(),
+                             modes.cols());
+  for (Eigen::Index m = 0; m < modes.cols(); ++m)
+    outcome.nodal_modes.col(m) = dofs.expand(modes.col(m));
+  Eigen::MatrixXd().swap(modes);
+}
+
 namespace {
 
 /// Rigid modes, participation and labels from the result and the matrices' products (collective
@@ -99,6 +110,7 @@ void post_process(const Model& model, const DofMap& dofs, const SymmetricOperato
       check_rigid_modes(K, M, rigid, outcome.modal, model.mesh, dofs, rigid_threshold_hz);
   outcome.participation = participation(M, outcome.modal.modes, rigid);
   outcome.labels = label_modes(model, dofs, outcome.modal);
+  expand_modes(dofs, outcome);
 }
 
 void add_solver_timings(SolveOutcome& outcome) {
@@ -216,8 +228,7 @@ SolveOutcome solve_model(const Model& model, bool verbose, Backend backend,
   outcome.request = model.analysis.request;
   outcome.mass_scheme = model.analysis.mass;
 
-  outcome.dofs = std::make_shared<const DofMap>(model, active_dofs(model));
-  const DofMap& dofs = *outcome.dofs;
+  const DofMap dofs(model, active_dofs(model));
   outcome.n_nodes = model.mesh.n_nodes();
   outcome.n_equations = dofs.n_equations();
   outcome.n_fixed_dofs = dofs.n_fixed();
@@ -247,13 +258,13 @@ SolveOutcome solve_model(const Model& model, bool verbose, Backend backend,
   }
 
   if (outcome.modal.status != ModalStatus::Converged) {
-    outcome.status = to_string(outcome.modal.status);
+    outcome.status = solve_status(outcome.modal.status);
     outcome.message = outcome.modal.message;
   } else if (!outcome.rigid.ok) {
-    outcome.status = "rigid_mode_mismatch";
+    outcome.status = SolveStatus::RigidModeMismatch;
     outcome.message = outcome.rigid.diagnosis;
   } else {
-    outcome.status = "ok";
+    outcome.status = SolveStatus::Ok;
   }
   return outcome;
 }
@@ -368,7 +379,8 @@ int run_solve(const SolveOptions& options) {
   if (!options.out_dir.empty() && output_process)
     write_solve_outputs(options.out_dir, model, quality_report, outcome, options.formats);
   if (verbose) print_mode_table(std::cout, outcome);
-  if (!outcome.ok()) std::cerr << "carbody: " << outcome.status << ": " << outcome.message << "\n";
+  if (!outcome.ok())
+    std::cerr << "carbody: " << to_string(outcome.status) << ": " << outcome.message << "\n";
   return outcome.ok() ? 0 : 3;
 }
 

@@ -8,6 +8,7 @@
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <carbody/pipeline/update_pipeline.hpp>
 #include <carbody/post/mode_correlation.hpp>
+#include <carbody/post/mode_shape_set.hpp>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -121,8 +122,8 @@ class Updater {
     Evaluation e;
     e.outcome = solve_model(apply_parameters(m_base, m_spec.parameters, values), false);
     if (!e.outcome.ok())
-      throw NumericalError("update: the solve failed (" + e.outcome.status + ": " +
-                           e.outcome.message + ")");
+      throw NumericalError("update: the solve failed (" + std::string(to_string(e.outcome.status)) +
+                           ": " + e.outcome.message + ")");
     const ModalResult& modal = e.outcome.modal;
     for (int i = 0; i < modal.n_modes(); ++i)
       e.frequency_hz.push_back(frequency_hz(modal.omega2(i)));
@@ -138,8 +139,8 @@ class Updater {
       }
     }
     if (m_test.n_modes() > 0) {
-      const ModeShapeSet fe = nodal_mode_shapes(m_base.mesh, *e.outcome.dofs, modal.modes,
-                                                e.frequency_hz, std::vector<std::string>());
+      const ModeShapeSet fe = nodal_mode_shapes(m_base.mesh, e.outcome.nodal_modes, e.frequency_hz,
+                                                std::vector<std::string>());
       const ChannelMatch match = match_channels(m_test, fe, m_spec.tolerance);
       CARBODY_REQUIRE(!match.s_channels.empty(), m_spec.test_modes << ": no sensor within "
                                                                    << m_spec.tolerance
@@ -171,14 +172,14 @@ class Updater {
     for (int k = 0; k < n; ++k) {
       if (e.mode[k] >= 0) paired.push_back(e.mode[k]);
     }
-    Eigen::MatrixXd modes(e.outcome.modal.modes.rows(), static_cast<Eigen::Index>(paired.size()));
+    Eigen::MatrixXd modes(e.outcome.nodal_modes.rows(), static_cast<Eigen::Index>(paired.size()));
     Eigen::VectorXd omega2(static_cast<Eigen::Index>(paired.size()));
     for (std::size_t q = 0; q < paired.size(); ++q) {
-      modes.col(static_cast<Eigen::Index>(q)) = e.outcome.modal.modes.col(paired[q]);
+      modes.col(static_cast<Eigen::Index>(q)) = e.outcome.nodal_modes.col(paired[q]);
       omega2(static_cast<Eigen::Index>(q)) = e.outcome.modal.omega2(paired[q]);
     }
     const Eigen::MatrixXd dlambda =
-        eigenvalue_sensitivities(m_base, m_spec.parameters, values, *e.outcome.dofs, modes, omega2);
+        eigenvalue_sensitivities(m_base, m_spec.parameters, values, modes, omega2);
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(values.size()));
     if (relative) *relative = Eigen::MatrixXd::Constant(n, J.cols(), NAN);
     int q = 0;

@@ -166,18 +166,15 @@ Model apply_parameters(const Model& base, const std::vector<ModelParameter>& par
 
 Eigen::MatrixXd eigenvalue_sensitivities(const Model& base,
                                          const std::vector<ModelParameter>& parameters,
-                                         const std::vector<double>& values, const DofMap& dofs,
-                                         const Eigen::MatrixXd& modes,
-                                         const Eigen::VectorXd& omega2) {
-  CARBODY_REQUIRE(modes.cols() == omega2.size() && modes.rows() == dofs.n_equations(),
-                  "eigenvalue sensitivities: " << modes.rows() << " × " << modes.cols()
-                                               << " modes for " << dofs.n_equations()
-                                               << " equations and " << omega2.size()
-                                               << " eigenvalues");
+                                         const std::vector<double>& values,
+                                         const Eigen::MatrixXd& U, const Eigen::VectorXd& omega2) {
   const Model current = apply_parameters(base, parameters, values);
-  Eigen::MatrixXd U(kDofsPerNode * current.mesh.n_nodes(), modes.cols());
-  for (Eigen::Index i = 0; i < modes.cols(); ++i) U.col(i) = dofs.expand(modes.col(i));
-  Eigen::MatrixXd sensitivity(modes.cols(), static_cast<Eigen::Index>(parameters.size()));
+  CARBODY_REQUIRE(U.cols() == omega2.size() &&
+                      U.rows() == static_cast<Eigen::Index>(kDofsPerNode) * current.mesh.n_nodes(),
+                  "eigenvalue sensitivities: " << U.rows() << " × " << U.cols()
+                                               << " nodal modes for " << current.mesh.n_nodes()
+                                               << " nodes and " << omega2.size() << " eigenvalues");
+  Eigen::MatrixXd sensitivity(U.cols(), static_cast<Eigen::Index>(parameters.size()));
   for (std::size_t j = 0; j < parameters.size(); ++j) {
     const ModelParameter& parameter = parameters[j];
     const double p = values[j];

@@ -451,21 +451,6 @@ void label_translation_mode(const Model& model, const MassModel& parts, const Se
 
 }  // namespace
 
-const std::array<const char*, kNumShapeComponents>& shape_component_names() {
-  static const std::array<const char*, kNumShapeComponents> names = {
-      "vertical_bending", "lateral_bending", "torsion",   "longitudinal",
-      "breathing",        "rhombic",         "equipment", "local"};
-  return names;
-}
-
-std::string ModeLabel::text() const {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(2) << label << " (" << fraction << ")";
-  if (!secondary_label.empty())
-    out << " + " << secondary_label << " (" << secondary_fraction << ")";
-  return out.str();
-}
-
 std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs,
                                    const ModalResult& result, const ModeLabelOptions& options) {
   const int n_nodes = model.mesh.n_nodes();

@@ -5,48 +5,6 @@
 
 namespace carbody {
 
-int ModeShapeSet::add_point(long id, const Vec3& x) {
-  point_ids.push_back(id);
-  point_coordinates.push_back(x);
-  return n_points() - 1;
-}
-
-void ModeShapeSet::add_channel(int point, const Vec3& direction, bool rotation) {
-  channel_point.push_back(point);
-  channel_direction.push_back(direction.normalized());
-  channel_rotation.push_back(rotation ? 1 : 0);
-}
-
-int ModeShapeSet::find_point(long id) const {
-  for (int p = 0; p < n_points(); ++p) {
-    if (point_ids[p] == id) return p;
-  }
-  return -1;
-}
-
-std::vector<std::array<int, 3>> ModeShapeSet::translation_channels() const {
-  std::vector<std::array<int, 3>> channels(n_points(), {{-1, -1, -1}});
-  for (int c = 0; c < n_channels(); ++c) {
-    if (channel_rotation[c]) continue;
-    for (int axis = 0; axis < 3; ++axis) {
-      if (channel_direction[c](axis) > 1.0 - 1e-12) channels[channel_point[c]][axis] = c;
-    }
-  }
-  return channels;
-}
-
-void ModeShapeSet::check() const {
-  CARBODY_REQUIRE(point_coordinates.size() == point_ids.size() &&
-                      channel_direction.size() == channel_point.size() &&
-                      channel_rotation.size() == channel_point.size() &&
-                      values.rows() == n_channels() && values.cols() == n_modes() &&
-                      static_cast<int>(damping_ratio.size()) == n_modes() &&
-                      static_cast<int>(labels.size()) == n_modes(),
-                  source << ": inconsistent mode-shape data (" << n_points() << " points, "
-                         << n_channels() << " channels, " << n_modes() << " modes, values "
-                         << values.rows() << " × " << values.cols() << ")");
-}
-
 ChannelMatch match_channels(const ModeShapeSet& sensors, const ModeShapeSet& full, double tolerance,
                             const std::vector<int>& allowed_f_points) {
   const std::vector<std::array<int, 3>> axes = full.translation_channels();
@@ -104,27 +62,6 @@ ChannelMatch match_channels(const ModeShapeSet& sensors, const ModeShapeSet& ful
 }  // namespace carbody
 
 namespace carbody {
-
-ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const DofMap& dofs, const Eigen::MatrixXd& modes,
-                               const std::vector<double>& frequency_hz,
-                               const std::vector<std::string>& labels) {
-  CARBODY_REQUIRE(static_cast<Eigen::Index>(frequency_hz.size()) == modes.cols(),
-                  "nodal mode shapes: " << frequency_hz.size() << " frequencies for "
-                                        << modes.cols() << " modes");
-  ModeShapeSet shapes;
-  shapes.source = "FE modes";
-  for (int node = 0; node < mesh.n_nodes(); ++node) {
-    const int p = shapes.add_point(mesh.node_id(node), mesh.coordinates(node));
-    for (int d = 0; d < kDofsPerNode; ++d) shapes.add_channel(p, Vec3::Unit(d % 3), d >= 3);
-  }
-  shapes.values.resize(shapes.n_channels(), modes.cols());
-  for (Eigen::Index m = 0; m < modes.cols(); ++m) shapes.values.col(m) = dofs.expand(modes.col(m));
-  shapes.frequency_hz = frequency_hz;
-  shapes.damping_ratio.assign(frequency_hz.size(), 0.0);
-  shapes.labels = labels;
-  shapes.labels.resize(frequency_hz.size());
-  return shapes;
-}
 
 Eigen::MatrixXd reduced_mode_shapes(const ModeShapeSet& shapes, const Mesh& mesh,
                                     const DofMap& dofs) {

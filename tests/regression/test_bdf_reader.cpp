@@ -537,8 +537,8 @@ TEST(BdfReader, TheSameFrameAsBdfAndInpGivesTheSameModes) {
   write_text(dir + "/frame.inp", frame_inp());
   const SolveOutcome bdf = solve_model(read_model(dir + "/frame.bdf"), false);
   const SolveOutcome inp = solve_model(read_model(dir + "/frame.inp"), false);
-  ASSERT_EQ(bdf.status, "ok") << bdf.message;
-  ASSERT_EQ(inp.status, "ok") << inp.message;
+  ASSERT_EQ(bdf.status, SolveStatus::Ok) << bdf.message;
+  ASSERT_EQ(inp.status, SolveStatus::Ok) << inp.message;
   ASSERT_GE(bdf.modal.n_modes(), 5);
   ASSERT_EQ(bdf.modal.n_modes(), inp.modal.n_modes());
   for (int i = 0; i < bdf.modal.n_modes(); ++i) {
@@ -614,8 +614,8 @@ TEST(BdfReader, TheSameCoupledPlateAsBdfAndInpInMillimetresGivesTheSameModes) {
   for (Model* m : {&bdf_model, &inp_model}) m->analysis.request = below_3000_hz;
   const SolveOutcome bdf = solve_model(bdf_model, false);
   const SolveOutcome inp = solve_model(inp_model, false);
-  ASSERT_EQ(bdf.status, "ok") << bdf.message;
-  ASSERT_EQ(inp.status, "ok") << inp.message;
+  ASSERT_EQ(bdf.status, SolveStatus::Ok) << bdf.message;
+  ASSERT_EQ(inp.status, SolveStatus::Ok) << inp.message;
   ASSERT_GE(bdf.modal.n_modes(), 5);
   ASSERT_EQ(bdf.modal.n_modes(), inp.modal.n_modes());
   for (int i = 0; i < bdf.modal.n_modes(); ++i) {
@@ -715,7 +715,7 @@ std::vector<double> compare(const PeerResult& r, const std::string& name) {
 TEST(BdfPeerDecks, CofeSvanbergCbarCantilever) {
   CARBODY_REQUIRE_PEER("cofe_svanberg_cbar");
   const PeerResult r = solve_peer("cofe_svanberg_cbar", "modes.dat", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   const auto errors = compare(r, "cofe_svanberg_cbar");
   for (std::size_t i = 0; i < errors.size(); ++i)
     EXPECT_LT(std::abs(errors[i]), 0.002) << "mode " << i + 1;
@@ -725,7 +725,7 @@ TEST(BdfPeerDecks, CofeSvanbergCbarCantilever) {
 TEST(BdfPeerDecks, VegaNas120ProbFLumpedStick) {
   CARBODY_REQUIRE_PEER("vega_nas120probF_lumped_stick");
   const PeerResult r = solve_peer("vega_nas120probF_lumped_stick", "nas120probF.nas", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   ASSERT_EQ(r.computed.size(), 3u);
   const auto errors = compare(r, "vega_nas120probF_lumped_stick");
   for (std::size_t i = 0; i < errors.size(); ++i)
@@ -736,7 +736,7 @@ TEST(BdfPeerDecks, VegaNas120ProbFLumpedStick) {
 TEST(BdfPeerDecks, VegaSdld27aCbushConm1Chain) {
   CARBODY_REQUIRE_PEER("vega_sdld27a_cbush_conm1_chain");
   const PeerResult r = solve_peer("vega_sdld27a_cbush_conm1_chain", "sdld27a.bdf", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   ASSERT_EQ(r.computed.size(), 8u);
   const auto errors = compare(r, "vega_sdld27a_cbush_conm1_chain");
   for (std::size_t i = 0; i < errors.size(); ++i)
@@ -748,7 +748,7 @@ TEST(BdfPeerDecks, VegaSdld27aCbushConm1Chain) {
 TEST(BdfPeerDecks, PynBeamModesCbarCbeamPbarlPbeamlConm2) {
   CARBODY_REQUIRE_PEER("pyn_beam_modes");
   const PeerResult r = solve_peer("pyn_beam_modes", "beam_modes.dat", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   const auto errors = compare(r, "pyn_beam_modes");
   for (std::size_t i = 0; i < errors.size(); ++i)
     EXPECT_LT(std::abs(errors[i]), 0.005) << "mode " << i + 1;
@@ -759,7 +759,7 @@ TEST(BdfPeerDecks, PynBeamModesCbarCbeamPbarlPbeamlConm2) {
 TEST(BdfPeerDecks, VegaNas101ProbARbe2MassOnShellCylinder) {
   CARBODY_REQUIRE_PEER("vega_nas101probA_rbe2_mass");
   const PeerResult r = solve_peer("vega_nas101probA_rbe2_mass", "nas101probA.bdf", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   const auto errors = compare(r, "vega_nas101probA_rbe2_mass");
   for (std::size_t i = 0; i < errors.size(); ++i)
     EXPECT_LT(std::abs(errors[i]), 0.01) << "mode " << i + 1;
@@ -770,7 +770,7 @@ TEST(BdfPeerDecks, VegaNas101ProbARbe2MassOnShellCylinder) {
 TEST(BdfPeerDecks, PynPlateFreeFreeCquad4) {
   CARBODY_REQUIRE_PEER("pyn_plate_py_freefree");
   const PeerResult r = solve_peer("pyn_plate_py_freefree", "plate_py.dat", 6);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   EXPECT_EQ(r.outcome.rigid.found, 6);
   const auto errors = compare(r, "pyn_plate_py_freefree");
   for (std::size_t i = 0; i < errors.size(); ++i)
@@ -791,7 +791,7 @@ TEST(BdfPeerDecks, MystranSimplySupportedPlateQuarterFundamental) {
   CARBODY_REQUIRE_PEER("mystran_aq3u2s004_ss_plate");
   const PeerResult r =
       solve_peer("mystran_aq3u2s004_ss_plate", "AQ3U2S004-LANCZOS-MODE-2-DPB.dat", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   const auto errors = compare(r, "mystran_aq3u2s004_ss_plate");
   ASSERT_EQ(errors.size(), 5u);
   EXPECT_LT(std::abs(errors[0]), 0.02);
@@ -800,7 +800,7 @@ TEST(BdfPeerDecks, MystranSimplySupportedPlateQuarterFundamental) {
 TEST(BdfPeerDecks, VegaFixedCircularPlateSectorInCord2cFundamental) {
   CARBODY_REQUIRE_PEER("vega_fixed_circular_plate");
   const PeerResult r = solve_peer("vega_fixed_circular_plate", "fixed_circular_plate.dat", 0);
-  ASSERT_EQ(r.outcome.status, "ok") << r.outcome.message;
+  ASSERT_EQ(r.outcome.status, SolveStatus::Ok) << r.outcome.message;
   const auto errors = compare(r, "vega_fixed_circular_plate");
   ASSERT_EQ(errors.size(), 3u);
   EXPECT_LT(std::abs(errors[0]), 0.02);

@@ -74,7 +74,7 @@ TEST(Beams, FreeFreeBeamHasSixRigidModesAndBendingWithinHalfAPercent) {
   const double fmax = 0.999 * bending_hz(kFreeFree[3], kIy);  // just below the 4th bending in x–z
   const auto expected = analytic_band(kFreeFree, true, fmax);
   const SolveOutcome o = solve_beam("free_free", 40, "", fmax);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   EXPECT_EQ(o.rigid.expected, 6);
   EXPECT_EQ(o.rigid.found, 6);
   ASSERT_EQ(o.modal.n_modes(), 6 + static_cast<int>(expected.size()));
@@ -97,7 +97,7 @@ TEST(Beams, CantileverWithinHalfAPercent) {
   const auto expected = analytic_band(kCantilever, false, fmax);
   const SolveOutcome o =
       solve_beam("cantilever", 40, "boundary:\n  - {group: start, fix: all}\n", fmax);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   EXPECT_EQ(o.rigid.expected, 0);
   ASSERT_EQ(o.modal.n_modes(), static_cast<int>(expected.size()));
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -115,7 +115,7 @@ TEST(Beams, LumpedMassCantileverConvergesToo) {
   yaml.replace(yaml.find("max_modes: 100"), 14, "max_modes: 100, mass: lumped");
   write_text(dir + "/model.yaml", yaml);
   const SolveOutcome lumped = solve_model(read_model(dir + "/model.yaml"), false);
-  ASSERT_EQ(lumped.status, "ok") << lumped.message;
+  ASSERT_EQ(lumped.status, SolveStatus::Ok) << lumped.message;
   ASSERT_EQ(lumped.modal.n_modes(), static_cast<int>(expected.size()));
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_NEAR(frequency_hz(lumped.modal.omega2(i)), expected[i], 0.005 * expected[i])
@@ -167,7 +167,7 @@ TEST(Beams, OffsetMassOnRbe2CouplesBendingAndTorsion) {
        << "analysis: {fmax: " << 1.01 * std::sqrt(exact_omega2(5)) / (2 * kPi) << "}\n";
   write_text(dir + "/model.yaml", yaml.str());
   const SolveOutcome o = solve_model(read_model(dir + "/model.yaml"), false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   ASSERT_EQ(o.modal.n_modes(), 6);
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(o.modal.omega2(i), exact_omega2(i), 1e-5 * exact_omega2(i)) << "mode " << i + 1;

@@ -107,7 +107,7 @@ const char* region_of(const std::string& group) {
 TEST(Coach, FreeFreeHasExactlySixRigidModesAndTheSturmCertificate) {
   const CoachCase& c = coach_case();
   const SolveOutcome& o = c.outcome;
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   EXPECT_EQ(o.rigid.expected, 6);
   EXPECT_EQ(o.rigid.found, 6);
   ASSERT_GE(o.modal.n_modes(),
@@ -201,7 +201,7 @@ TEST(Coach, TotalMassIsTheSumOverTheParameters) {
 TEST(Coach, EquipmentBouncesAtItsMountFrequency) {
   const CoachCase& c = coach_case();
   const SolveOutcome& o = c.outcome;
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   const double M = o.mass.mass;
   const Vec3 centre = o.mass.center_of_mass;
   const Mat3 J_origin =
@@ -214,7 +214,7 @@ TEST(Coach, EquipmentBouncesAtItsMountFrequency) {
     int best = -1;
     double best_fraction = 0.0;
     for (int i = 6; i < o.modal.n_modes(); ++i) {
-      const double uz = o.dofs->expand(o.modal.modes.col(i))(kDofsPerNode * node + 2);
+      const double uz = o.nodal(node, 2, i);
       const double fraction = item.mass * uz * uz;
       if (fraction > best_fraction) best_fraction = fraction, best = i;
     }
@@ -257,7 +257,7 @@ TEST(Coach, SuspendedBodyBouncesOnTheSecondarySprings) {
   model.analysis.request = ModalRequest{};
   model.analysis.request.f_high_hz = 2.0;
   const SolveOutcome o = solve_model(model, false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   EXPECT_EQ(o.rigid.expected, 0);
   EXPECT_EQ(o.rigid.found, 0);
   EXPECT_NEAR(o.mass.mass, c.outcome.mass.mass, 1e-9 * o.mass.mass);
@@ -325,7 +325,7 @@ TEST(Coach, DefaultParametersMatchThePaperMassAndFirstVerticalBending) {
   options.element_size = kTestElementSize;
   const CoachMeshSummary summary = generate_coach(p, options);
   const SolveOutcome o = solve_model(read_model(summary.model_path), false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   EXPECT_NEAR(o.mass.mass, 37960.0, 0.001 * 37960.0);
   ASSERT_EQ(o.labels.size(), static_cast<std::size_t>(o.modal.n_modes()));
   int bending = -1;

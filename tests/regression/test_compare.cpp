@@ -224,7 +224,7 @@ TEST(Uff, CarbodyModesAreReadBackByAnIndependentReader) {
                 1e-5 * std::max(1.0, frequency_hz(outcome.modal.omega2(m))));
     EXPECT_EQ(mode["modal_mass"], 1.0);
     EXPECT_EQ(mode["label"], outcome.labels[m].text());
-    const Eigen::VectorXd u = outcome.dofs->expand(outcome.modal.modes.col(m));
+    const Eigen::VectorXd u = outcome.nodal_modes.col(m);
     const double scale = u.cwiseAbs().maxCoeff();
     for (int node = 0; node < model.mesh.n_nodes(); ++node) {
       const auto& values = mode["values"][std::to_string(model.mesh.node_id(node))];

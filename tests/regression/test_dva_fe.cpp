@@ -104,7 +104,7 @@ std::vector<double> vertical_modes(const FeConfiguration& config, double lo, dou
   std::vector<double> result;
   for (int j = 0; j < config.outcome.modal.n_modes(); ++j) {
     const double f = frequency_hz(config.outcome.modal.omega2[j]);
-    const Eigen::VectorXd u = config.outcome.dofs->expand(config.outcome.modal.modes.col(j));
+    const Eigen::VectorXd u = config.outcome.nodal_modes.col(j);
     double lateral = 0.0, vertical = 0.0;
     for (Eigen::Index n = 0; n < u.size() / 6; ++n) {
       lateral += u[6 * n + 1] * u[6 * n + 1];

@@ -309,7 +309,7 @@ TEST(InpReader, CantileverBeamMatchesEulerBernoulli) {
   const std::string dir = fresh_directory("inp_cantilever");
   write_text(dir + "/beam.inp", deck.str());
   const SolveOutcome o = solve_model(read_model(dir + "/beam.inp"), false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   const double area = a * b;
   const double I_weak = b * a * a * a / 12.0,
                I_strong = a * b * b * b / 12.0;  // a along y, b along z
@@ -343,7 +343,7 @@ TEST(InpReader, SpringMassChainMatchesTheExactChain) {
   const std::string dir = fresh_directory("inp_chain");
   write_text(dir + "/chain.inp", deck.str());
   const SolveOutcome o = solve_model(read_model(dir + "/chain.inp"), false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   ASSERT_EQ(o.modal.n_modes(), 5);
   for (int j = 1; j <= 5; ++j) {
     const double omega = 2.0 * std::sqrt(k / m) * std::sin((2 * j - 1) * kPi / (2.0 * (2 * 5 + 1)));
@@ -375,7 +375,7 @@ TEST(InpReader, ScalarSpringsBetweenNodesApartAreTheScalarSpringsOfCalculixAndNa
   write_text(dir + "/springs.bdf", bdf.str());
   for (const std::string name : {"springs.inp", "springs.bdf"}) {
     const SolveOutcome o = solve_model(read_model(dir + "/" + name), false);
-    ASSERT_EQ(o.status, "ok") << name << ": " << o.message;
+    ASSERT_EQ(o.status, SolveStatus::Ok) << name << ": " << o.message;
     ASSERT_EQ(o.modal.n_modes(), 3) << name;
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(o.modal.omega2(j), k / m, 1e-9 * k / m) << name;
     EXPECT_EQ(o.n_mass_floor_dofs, 0) << name << ": no massless DOF with stiffness";

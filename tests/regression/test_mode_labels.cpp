@@ -47,7 +47,7 @@ beams:
 analysis: {fmax: 70}
 )",
                                     &msh);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   ASSERT_GE(o.labels.size(), 10u);
   for (int i = 0; i < 6; ++i)
     EXPECT_EQ(o.labels[i].label.rfind("rigid: ", 0), 0u) << o.labels[i].label;
@@ -86,7 +86,7 @@ springs:
 analysis: {fmax: 3}
 )";
   const SolveOutcome o = solve_text("labels_equipment", yaml.str(), &msh);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   const int equipment = first_mode_with(o, "equipment: box");
   ASSERT_GE(equipment, 6);
   EXPECT_GT(o.labels[equipment].fraction, 0.8);
@@ -119,7 +119,7 @@ analysis: {fmax: 3}
   write_text(dir + "/model.yaml", yaml.str());
   const Model model = read_model(dir + "/model.yaml");
   const SolveOutcome o = solve_model(model, false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   ASSERT_GE(o.labels.size(), 7u);
   const ModeLabel& bending = o.labels[6];
   EXPECT_EQ(bending.label, "1st vertical bending") << bending.text();
@@ -127,7 +127,7 @@ analysis: {fmax: 3}
   EXPECT_LT(bending.equipment_fraction, 0.05);
   // The item's absolute share m |φ|² (φᵀMφ = 1) is above 0.15: an absolute-energy criterion would
   // put the bending share below 0.85 and the equipment share above 0.15.
-  const Eigen::VectorXd phi = o.dofs->expand(o.modal.modes.col(6));
+  const Eigen::VectorXd phi = o.nodal_modes.col(6);
   const int node = model.point_masses.at(0).node;
   EXPECT_GT(m * phi.segment<3>(kDofsPerNode * node).squaredNorm(), 0.15);
   // The shares partition the elastic energy.
@@ -155,7 +155,7 @@ shells:
 analysis: {fmax: 75}
 )",
                                     nullptr, geo);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   EXPECT_EQ(o.rigid.found, 6);
   for (const char* label : {"1st vertical bending", "1st lateral bending", "1st torsion",
                             "diagonal distortion", "breathing"}) {

@@ -67,7 +67,7 @@ Model beam_model(const std::string& name, double length, int n_elements, const s
 /// Elastic FE frequencies [Hz] of a model up to its fmax (the solve pipeline, not the reduction).
 std::vector<double> fe_elastic_hz(const Model& model) {
   const SolveOutcome o = solve_model(model, false);
-  EXPECT_EQ(o.status, "ok") << o.message;
+  EXPECT_EQ(o.status, SolveStatus::Ok) << o.message;
   std::vector<double> f;
   for (int i = 0; i < o.modal.n_modes(); ++i) {
     const double hz = frequency_hz(o.modal.omega2(i));

@@ -50,7 +50,7 @@ double bar_hz(int n) { return (2 * n - 1) / (4 * kLength) * std::sqrt(kE / kRho)
 
 std::vector<double> solve_hz(const Model& model) {
   const SolveOutcome outcome = solve_model(model, false);
-  EXPECT_EQ(outcome.status, "ok") << outcome.message;
+  EXPECT_EQ(outcome.status, SolveStatus::Ok) << outcome.message;
   std::vector<double> f;
   for (int i = 0; i < outcome.modal.omega2.size(); ++i)
     f.push_back(frequency_hz(outcome.modal.omega2(i)));

@@ -45,7 +45,7 @@ springs:
   - {name: k2, from: m1, to: m2, stiffness: [8e5, 8e5, 8e5, 0, 0, 0]}
 analysis: {fmax: 50}
 )");
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   const auto [low, high] = two_dof_omega2(2e6, 8e5, 500, 200);
   ASSERT_EQ(o.modal.n_modes(), 6);  // each eigenvalue three times (x, y, z)
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(o.modal.omega2(i), low, 1e-9 * low);
@@ -68,7 +68,7 @@ springs:
   - {name: k2, from: m1, to: m2, stiffness: [0, 0, 0, 0, 0, 2e4]}
 analysis: {fmax: 20}
 )");
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   const auto [low, high] = two_dof_omega2(5e4, 2e4, 30, 12);
   ASSERT_EQ(o.modal.n_modes(), 2);
   EXPECT_NEAR(o.modal.omega2(0), low, 1e-9 * low);
@@ -88,7 +88,7 @@ springs:
   - {name: k, from: m1, to: ground, stiffness: [1e4, 1e4, 1e4, 0, 0, 0]}
 analysis: {fmax: 20}
 )");
-  EXPECT_EQ(o.status, "rigid_mode_mismatch");
+  EXPECT_EQ(o.status, SolveStatus::RigidModeMismatch);
   EXPECT_EQ(o.rigid.found, 3);
   EXPECT_EQ(o.rigid.expected, 0);
   EXPECT_NE(o.rigid.diagnosis.find("node 2"), std::string::npos) << o.rigid.diagnosis;

@@ -80,7 +80,7 @@ TEST(Update, RecoversFourPerturbedParametersFromNoisyTestShapes) {
   csv << "mode,frequency_hz,node,direction,value\n";
   int n_test = 0;
   for (int m = 0; m < outcome.modal.n_modes(); ++m) {
-    const Eigen::VectorXd u = outcome.dofs->expand(outcome.modal.modes.col(m));
+    const Eigen::VectorXd u = outcome.nodal_modes.col(m);
     double seen = 0.0, all = 0.0;
     for (int node = 0; node < true_model.mesh.n_nodes(); ++node) {
       for (int d = 0; d < 3; ++d) {

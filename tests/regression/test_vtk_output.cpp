@@ -127,9 +127,7 @@ std::vector<std::string> field_strings(vtkUnstructuredGrid* grid, const char* na
 }
 
 /// Nodal values (6 per node) of the solver's mode i.
-Eigen::VectorXd expanded(const Solved& s, int mode) {
-  return s.outcome.dofs->expand(s.outcome.modal.modes.col(mode));
-}
+Eigen::VectorXd expanded(const Solved& s, int mode) { return s.outcome.nodal_modes.col(mode); }
 
 struct PvdEntry {
   double timestep;
@@ -181,7 +179,7 @@ TEST(VtkOutput, ModeArrayNamesShowNumberAndFrequency) {
 
 TEST(VtkOutput, ModesVtuHoldsTheModelAndTheSolverEigenvectors) {
   const Solved& s = solved();
-  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  ASSERT_EQ(s.outcome.status, SolveStatus::Ok) << s.outcome.message;
   const int n_modes = s.outcome.modal.n_modes();
   ASSERT_GE(n_modes, 21);  // more than max_animated_modes, so the cap is exercised below
   const std::string dir = fresh_directory("vtk_output");
@@ -345,7 +343,7 @@ TEST(VtkOutput, ModesVtuHoldsTheModelAndTheSolverEigenvectors) {
 
 TEST(VtkOutput, PvdSeriesReadsBackThroughVtkReaders) {
   const Solved& s = solved();
-  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  ASSERT_EQ(s.outcome.status, SolveStatus::Ok) << s.outcome.message;
   const int n_modes = s.outcome.modal.n_modes();
   const std::string dir = fresh_directory("vtk_pvd");
   write_mode_files(dir, s.model, s.outcome, nullptr);
@@ -429,7 +427,7 @@ std::string vtk_compressor(const std::string& path) {
 TEST(VtkOutput, ModesFileIsZlibAndAnimationStepsAreLz4) {
   // modes.vtu (kept) compact, the 9-per-mode step files fast to write (vtk_writer.cpp).
   const Solved& s = solved();
-  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  ASSERT_EQ(s.outcome.status, SolveStatus::Ok) << s.outcome.message;
   const std::string dir = fresh_directory("vtk_compressors");
   write_mode_files(dir, s.model, s.outcome, nullptr);
   EXPECT_EQ(vtk_compressor(dir + "/modes.vtu"), "vtkZLibDataCompressor");
@@ -443,7 +441,7 @@ TEST(VtkOutput, ModesFileIsZlibAndAnimationStepsAreLz4) {
 
 TEST(VtkOutput, OptionsAndStaleFilesOfAnEarlierRun) {
   const Solved& s = solved();
-  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  ASSERT_EQ(s.outcome.status, SolveStatus::Ok) << s.outcome.message;
   const std::string dir = fresh_directory("vtk_options");
   write_mode_files(dir, s.model, s.outcome, &s.quality);
   VtkOutputOptions options;
@@ -481,7 +479,7 @@ TEST(VtkOutput, OptionsAndStaleFilesOfAnEarlierRun) {
 TEST(VtkOutput, AMetricThatAppliesToNoCellIsNotWritten) {
   // As on a quad-only mesh: the triangles' equilateral-area skewness is NaN on every cell.
   const Solved& s = solved();
-  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  ASSERT_EQ(s.outcome.status, SolveStatus::Ok) << s.outcome.message;
   quality::QualityReport quads_only = s.quality;
   auto& skewness =
       quads_only.element_values[static_cast<int>(quality::ShellMetric::EquilateralAreaSkewness)];
@@ -497,7 +495,7 @@ TEST(VtkOutput, AMetricThatAppliesToNoCellIsNotWritten) {
 
 TEST(VtkOutput, ParaviewScriptOpensTheAnimationOfTheFirstFlexibleMode) {
   const Solved& s = solved();
-  ASSERT_EQ(s.outcome.status, "ok") << s.outcome.message;
+  ASSERT_EQ(s.outcome.status, SolveStatus::Ok) << s.outcome.message;
   const std::string dir = fresh_directory("vtk_paraview_script");
   VtkOutputOptions options;
   options.max_animated_modes = 3;
@@ -552,7 +550,7 @@ analysis: {fmax: 20}
 )");
   const Model model = read_model(dir + "/model.yaml");
   const SolveOutcome o = solve_model(model, false);
-  ASSERT_EQ(o.status, "ok") << o.message;
+  ASSERT_EQ(o.status, SolveStatus::Ok) << o.message;
   ASSERT_EQ(o.modal.n_modes(), 2);
   write_mode_files(dir + "/out", model, o, nullptr);
   vtkSmartPointer<vtkUnstructuredGrid> grid = read_vtu(dir + "/out/modes.vtu");

@@ -33,6 +33,7 @@
 #include <carbody/io/modal_output.hpp>
 #include <carbody/io/vtk_writer.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
+#include <carbody/post/mass_properties.hpp>
 #include <carbody/post/modal_quantities.hpp>
 #include <carbody/post/mode_labels.hpp>
 #include <carbody/solver/cholmod_shift_invert.hpp>
@@ -111,8 +112,7 @@ int main(int argc, char** argv) {
     outcome.model_file = model.source;
     outcome.request = model.analysis.request;
     outcome.mass_scheme = model.analysis.mass;
-    outcome.dofs = std::make_shared<const DofMap>(model, active_dofs(model));
-    const DofMap& dofs = *outcome.dofs;
+    const DofMap dofs(model, active_dofs(model));
     outcome.n_nodes = model.mesh.n_nodes();
     outcome.n_equations = dofs.n_equations();
     const double dofs_s = seconds_since(clock);
@@ -179,9 +179,10 @@ int main(int argc, char** argv) {
                                       1e-3 * rigid_reference_hz(outcome.modal));
     outcome.participation = participation(M_product, outcome.modal.modes, rigid);
     outcome.labels = label_modes(model, dofs, outcome.modal);
+    expand_modes(dofs, outcome);
     outcome.status = outcome.modal.status == ModalStatus::Converged
-                         ? (outcome.rigid.ok ? "ok" : "rigid_mode_mismatch")
-                         : to_string(outcome.modal.status);
+                         ? (outcome.rigid.ok ? SolveStatus::Ok : SolveStatus::RigidModeMismatch)
+                         : solve_status(outcome.modal.status);
     const double post_s = seconds_since(clock);
 
     double output_s = 0.0;
@@ -211,7 +212,7 @@ int main(int argc, char** argv) {
              << "}";
     }
     const double sigma0 = modal.shift_omega2;
-    const std::string status = outcome.status;
+    const std::string status = to_string(outcome.status);
     const std::string message = modal.message;
     const ModalTimings timings = modal.timings;
     const double max_residual = modal.max_residual;

@@ -14,7 +14,7 @@
 /// that vector, normalised). Rows with the same point and direction are one channel; every channel
 /// needs a value in every mode, and every row of a mode the same frequency, damping and label.
 /// Modes are ordered by `mode`. Errors name the file and line (InputError).
-#include <carbody/post/mode_shape_set.hpp>
+#include <carbody/core/mode_shape_set.hpp>
 #include <string>
 
 namespace carbody {

@@ -25,9 +25,11 @@
 /// a node missing from a dataset 55 has zero values there (note 9 of the specification), so UFF
 /// cannot mark an unmeasured direction: use the CSV test-data format (io/test_modes_csv.hpp) for
 /// single-axis sensors. Errors name the file and line (InputError).
-#include <carbody/io/modal_output.hpp>
-#include <carbody/post/mode_shape_set.hpp>
+#include <carbody/core/modal_outcome.hpp>
+#include <carbody/core/mode_shape_set.hpp>
+#include <carbody/model/model.hpp>
 #include <string>
+#include <vector>
 
 namespace carbody {
 
@@ -41,8 +43,16 @@ struct UffHeader {
 /// atomically (core/atomic_file.hpp).
 void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHeader& header);
 
+/// The FE mode shapes `nodal_modes` (6·n_nodes × n_modes, node-major as SolveOutcome::nodal_modes,
+/// frequencies `frequency_hz`) as a set with six channels per node of `mesh`, UX UY UZ RX RY RZ
+/// in global axes; damping 0, `labels` padded with "" to one per mode. Throws InputError when the
+/// sizes disagree.
+ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const Eigen::MatrixXd& nodal_modes,
+                               const std::vector<double>& frequency_hz,
+                               const std::vector<std::string>& labels);
+
 /// DIR/modes.unv of `carbody solve`: the mass-normalised modes of `outcome` at every node of
-/// `model.mesh` (post/mode_shape_set.hpp, nodal_mode_shapes), labels from outcome.labels.
+/// `model.mesh` (nodal_mode_shapes of outcome.nodal_modes), labels from outcome.labels.
 void write_uff_modes(const std::string& path, const Model& model, const SolveOutcome& outcome);
 
 /// Reads datasets 15/2411/164/55 as described above. Throws InputError naming file and line.

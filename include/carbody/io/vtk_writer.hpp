@@ -94,8 +94,8 @@ std::string mode_array_name(int mode, double frequency_hz, int n_modes);
 
 /// Writes modes.vtu, modes_anim/ and modes.pvd into `out_dir` (created if missing), as described
 /// above. `quality` may be null (no quality arrays); when given it must describe model.mesh.
-/// Requires outcome.dofs when the outcome has modes. Throws InputError for inconsistent inputs and
-/// NumericalError when a file cannot be written.
+/// The shapes are outcome.nodal_modes (one column per eigenvalue). Throws InputError for
+/// inconsistent inputs and NumericalError when a file cannot be written.
 void write_mode_files(const std::string& out_dir, const Model& model, const SolveOutcome& outcome,
                       const quality::QualityReport* quality, const VtkOutputOptions& options = {});
 

@@ -56,6 +56,11 @@ void apply_request_options(const SolveOptions& options, ModalRequest& request);
 /// highest certificate point, else kDefaultFmaxHz [Hz].
 double rigid_reference_hz(const ModalResult& modal);
 
+/// Expands outcome.modal.modes (reduced equations of `dofs`) into outcome.nodal_modes
+/// (DofMap::expand) and frees the reduced ones, so the two sets are held together only while one
+/// is copied into the other.
+void expand_modes(const DofMap& dofs, SolveOutcome& outcome);
+
 /// Solves an in-memory model (used by the CLI and by tests). Never throws for a numerical outcome:
 /// see SolveOutcome::status. Throws InputError for bad input (and for `factor_out_of_core` with
 /// the serial backend, which has no out-of-core factor).

@@ -63,13 +63,14 @@ double parameter_base_value(const Model& base, const ModelParameter& parameter);
 Model apply_parameters(const Model& base, const std::vector<ModelParameter>& parameters,
                        const std::vector<double>& values);
 
-/// ∂λ_i/∂p_j [rad²/s² per parameter unit] at `values`, for the mass-normalised modes `modes`
-/// (reduced equations of `dofs`, which must be the DofMap of the parameterised model) with
-/// eigenvalues `omega2`: an n_modes × n_parameters matrix. The model's mass scheme is used.
+/// ∂λ_i/∂p_j [rad²/s² per parameter unit] at `values`, for the mass-normalised modes
+/// `nodal_modes` of the parameterised model (expanded to its nodes, u = Tφ: 6·n_nodes rows,
+/// node-major as SolveOutcome::nodal_modes, one column per mode) with eigenvalues `omega2`: an
+/// n_modes × n_parameters matrix. The model's mass scheme is used.
 Eigen::MatrixXd eigenvalue_sensitivities(const Model& base,
                                          const std::vector<ModelParameter>& parameters,
-                                         const std::vector<double>& values, const DofMap& dofs,
-                                         const Eigen::MatrixXd& modes,
+                                         const std::vector<double>& values,
+                                         const Eigen::MatrixXd& nodal_modes,
                                          const Eigen::VectorXd& omega2);
 
 }  // namespace carbody

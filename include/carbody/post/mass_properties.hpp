@@ -6,15 +6,9 @@
 ///   m = tr(M_R[0:3,0:3])/3,  [c]× = −M_R[0:3,3:6]/m,  J_G = M_R[3:6,3:6] − m(|c|² I − c cᵀ).
 /// Computed from the element matrices themselves (consistent or lumped), before any constraint,
 /// so fixed and dependent nodes count too.
-#include <carbody/core/types.hpp>
+#include <carbody/core/mode_quantities.hpp>
 
 namespace carbody {
-
-struct MassProperties {
-  double mass = 0.0;                   ///< [kg]
-  Vec3 center_of_mass = Vec3::Zero();  ///< [m]
-  Mat3 inertia = Mat3::Zero();         ///< tensor about the centre of mass [kg·m²]
-};
 
 MassProperties mass_properties(const Mat6& rigid_body_mass);
 

@@ -2,6 +2,7 @@
 /// Quantities derived from computed modes: rigid-body fields, participation factors and effective
 /// masses, and the rigid-mode check of a free (or partly free) model.
 #include <carbody/core/modal_result.hpp>
+#include <carbody/core/mode_quantities.hpp>
 #include <carbody/core/symmetric_operator.hpp>
 #include <carbody/dof/dof_map.hpp>
 #include <string>
@@ -15,15 +16,8 @@ Eigen::MatrixXd rigid_body_fields(const Mesh& mesh, const DofMap& dofs, const Ve
 /// Modal participation (Nastran MEFFMASS convention), mode i, rigid direction j:
 ///   L_ij = φ_iᵀ M r_j,  m_i = φ_iᵀ M φ_i (generalised mass),  Γ_ij = L_ij / m_i,
 ///   effective mass m_eff,ij = L_ij² / m_i,  cumulative fraction Σ_{k≤i} m_eff,kj / (r_jᵀ M r_j).
-/// Rotations about the centre of mass; effective "masses" of rotations are inertias [kg·m²].
-struct ParticipationTable {
-  Eigen::VectorXd generalized_mass;     ///< m_i
-  Eigen::MatrixXd factors;              ///< Γ (n_modes × 6)
-  Eigen::MatrixXd effective_mass;       ///< m_eff (n_modes × 6)
-  Eigen::MatrixXd cumulative_fraction;  ///< (n_modes × 6)
-  Vec6 reference = Vec6::Zero();  ///< r_jᵀ M r_j: mass (×3) and inertias (×3) of the free DOFs
-};
-
+/// Rotations about the centre of mass; effective "masses" of rotations are inertias [kg·m²]
+/// (core/mode_quantities.hpp, ParticipationTable).
 ParticipationTable participation(const SymmetricOperator& M, const Eigen::MatrixXd& modes,
                                  const Eigen::MatrixXd& rigid_fields);
 
@@ -32,15 +26,7 @@ ParticipationTable participation(const SymmetricOperator& M, const Eigen::Matrix
 /// result's request includes (none for a band starting above 0 Hz; at most its mode count or cap).
 /// Found: computed modes below the threshold. When found > expected, the extra near-zero modes are
 /// mechanisms: their non-rigid part (rigid fields projected out in the M inner product) is scanned
-/// for the DOFs that move most, named in `diagnosis`.
-struct RigidModeCheck {
-  int expected = 0;
-  int found = 0;
-  bool ok = true;
-  double threshold_hz = 0.0;
-  std::string diagnosis;
-};
-
+/// for the DOFs that move most, named in `diagnosis` (core/mode_quantities.hpp, RigidModeCheck).
 RigidModeCheck check_rigid_modes(const SymmetricOperator& K, const SymmetricOperator& M,
                                  const Eigen::MatrixXd& rigid_fields, const ModalResult& result,
                                  const Mesh& mesh, const DofMap& dofs, double threshold_hz);

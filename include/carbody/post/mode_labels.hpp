@@ -38,8 +38,8 @@
 ///     along x (free-free: 2 nodes → 1st bending, 1 node → 1st torsion).
 /// Limitation: assumes a car body elongated along global x; labels of strongly coupled modes pick
 /// the dominant mechanism and report its fraction.
-#include <array>
 #include <carbody/core/modal_result.hpp>
+#include <carbody/core/mode_quantities.hpp>
 #include <carbody/dof/dof_map.hpp>
 #include <carbody/model/model.hpp>
 #include <string>
@@ -56,39 +56,7 @@ struct ModeLabelOptions {
   double rotational_share = 0.05;
 };
 
-/// The shares of step 2, in the order of shape_component_names().
-enum class ShapeComponent {
-  VerticalBending,
-  LateralBending,
-  Torsion,
-  Longitudinal,
-  Breathing,
-  Rhombic,
-  Equipment,
-  Local
-};
-constexpr int kNumShapeComponents = 8;
-/// "vertical_bending", "lateral_bending", "torsion", "longitudinal", "breathing", "rhombic",
-/// "equipment", "local" (column names of modes.csv).
-const std::array<const char*, kNumShapeComponents>& shape_component_names();
-
-struct ModeLabel {
-  std::string label;
-  double fraction = 0.0;        ///< the energy fraction behind the label
-  std::string secondary_label;  ///< second largest share when ≥ secondary_fraction_min, else empty
-  double secondary_fraction = 0.0;
-  double rigid_fraction = 0.0;  ///< step 1 (of T)
-  double beam_fraction =
-      0.0;  ///< beam-like share of T_e (vertical + lateral + torsion + longitudinal)
-  double equipment_fraction = 0.0;  ///< largest point-mass share of T_e
-  /// Step 2 shares of T_e (zero for rigid and rotation-only modes); they sum to 1.
-  std::array<double, kNumShapeComponents> components{};
-  std::string dominant_group;  ///< group (or point mass) with the largest share of T
-  double dominant_group_fraction = 0.0;
-  /// "label (0.87)" or "label (0.45) + secondary (0.30)".
-  std::string text() const;
-};
-
+/// The shares of step 2 are ShapeComponent, the labels ModeLabel (core/mode_quantities.hpp).
 std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs,
                                    const ModalResult& result, const ModeLabelOptions& options = {});
 

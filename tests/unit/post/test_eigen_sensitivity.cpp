@@ -56,9 +56,10 @@ void check_against_finite_differences(const Model& base,
   for (const ModelParameter& p : parameters) values.push_back(parameter_base_value(base, p));
   const Model model = apply_parameters(base, parameters, values);
   const DenseModes modes = dense_modes(model);
+  Eigen::MatrixXd nodal(kDofsPerNode * model.mesh.n_nodes(), n_modes);
+  for (int i = 0; i < n_modes; ++i) nodal.col(i) = modes.dofs->expand(modes.modes.col(i));
   const Eigen::MatrixXd analytic =
-      eigenvalue_sensitivities(base, parameters, values, *modes.dofs, modes.modes.leftCols(n_modes),
-                               modes.omega2.head(n_modes));
+      eigenvalue_sensitivities(base, parameters, values, nodal, modes.omega2.head(n_modes));
   for (std::size_t j = 0; j < parameters.size(); ++j) {
     const double h = 1e-4 * values[j];
     std::vector<double> plus = values, minus = values;
