@@ -30,10 +30,13 @@ std::string id_line(std::string text) {
   return text;
 }
 
-}  // namespace
-
-void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHeader& header) {
-  shapes.check();
+/// write_uff with the values of mode m at channel c in values(c, m) instead of shapes.values
+/// (the FE modes are written from SolveOutcome::nodal_modes without a copy).
+void write_uff_values(const std::string& path, const ModeShapeSet& shapes,
+                      const Eigen::MatrixXd& values, const UffHeader& header) {
+  CARBODY_REQUIRE(values.rows() == shapes.n_channels() && values.cols() == shapes.n_modes(),
+                  path << ": " << values.rows() << " × " << values.cols() << " values for "
+                       << shapes.n_channels() << " channels and " << shapes.n_modes() << " modes");
   const std::vector<std::array<int, 3>> translations = shapes.translation_channels();
   std::vector<std::array<int, 3>> rotations(shapes.n_points(), {{-1, -1, -1}});
   for (int c = 0; c < shapes.n_channels(); ++c) {
@@ -91,13 +94,36 @@ void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHea
         out << line;
         for (int k = 0; k < n_values; ++k) {
           const int c = k < 3 ? translations[p][k] : rotations[p][k - 3];
-          out << fortran_real(shapes.values(c, m), 13, 5, 'E');
+          out << fortran_real(values(c, m), 13, 5, 'E');
         }
         out << "\n";
       }
       out << kDelimiter << "\n";
     }
   });
+}
+
+/// The points and channels of nodal_mode_shapes, its values left empty.
+ModeShapeSet nodal_channels(const Mesh& mesh, const std::vector<double>& frequency_hz,
+                            const std::vector<std::string>& labels) {
+  ModeShapeSet shapes;
+  shapes.source = "FE modes";
+  for (int node = 0; node < mesh.n_nodes(); ++node) {
+    const int p = shapes.add_point(mesh.node_id(node), mesh.coordinates(node));
+    for (int d = 0; d < kDofsPerNode; ++d) shapes.add_channel(p, Vec3::Unit(d % 3), d >= 3);
+  }
+  shapes.frequency_hz = frequency_hz;
+  shapes.damping_ratio.assign(frequency_hz.size(), 0.0);
+  shapes.labels = labels;
+  shapes.labels.resize(frequency_hz.size());
+  return shapes;
+}
+
+}  // namespace
+
+void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHeader& header) {
+  shapes.check();
+  write_uff_values(path, shapes, shapes.values, header);
 }
 
 ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const Eigen::MatrixXd& nodal_modes,
@@ -109,17 +135,8 @@ ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const Eigen::MatrixXd& nodal_mo
       "nodal mode shapes: " << frequency_hz.size() << " frequencies for " << nodal_modes.cols()
                             << " modes of " << nodal_modes.rows() << " values, " << mesh.n_nodes()
                             << " nodes");
-  ModeShapeSet shapes;
-  shapes.source = "FE modes";
-  for (int node = 0; node < mesh.n_nodes(); ++node) {
-    const int p = shapes.add_point(mesh.node_id(node), mesh.coordinates(node));
-    for (int d = 0; d < kDofsPerNode; ++d) shapes.add_channel(p, Vec3::Unit(d % 3), d >= 3);
-  }
+  ModeShapeSet shapes = nodal_channels(mesh, frequency_hz, labels);
   shapes.values = nodal_modes;  // channel 6·node + d is row 6·node + d
-  shapes.frequency_hz = frequency_hz;
-  shapes.damping_ratio.assign(frequency_hz.size(), 0.0);
-  shapes.labels = labels;
-  shapes.labels.resize(frequency_hz.size());
   return shapes;
 }
 
@@ -130,9 +147,11 @@ void write_uff_modes(const std::string& path, const Model& model, const SolveOut
     frequencies.push_back(frequency_hz(outcome.modal.omega2(m)));
     labels.push_back(m < static_cast<int>(outcome.labels.size()) ? outcome.labels[m].text() : "");
   }
-  const ModeShapeSet shapes =
-      nodal_mode_shapes(model.mesh, outcome.nodal_modes, frequencies, labels);
-  write_uff(path, shapes, {model.source, "mass-normalised modes (phi^T M phi = 1), SI: m, rad"});
+  // The channels of every node without a copy of the shapes (~2 GB at 3.7M equations): channel
+  // 6·node + d is row 6·node + d of nodal_modes.
+  const ModeShapeSet channels = nodal_channels(model.mesh, frequencies, labels);
+  write_uff_values(path, channels, outcome.nodal_modes,
+                   {model.source, "mass-normalised modes (phi^T M phi = 1), SI: m, rad"});
 }
 
 namespace {
