@@ -2,6 +2,7 @@
 #include <carbody/core/atomic_file.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/io/uff.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,13 +16,39 @@ namespace {
 
 constexpr const char* kDelimiter = "    -1";
 
-/// Fortran Ew.d / Dw.d: printf's %E with the exponent letter D for D formats.
-std::string fortran_real(double value, int width, int digits, char exponent) {
+/// Appends Fortran Ew.d / Dw.d to `text`: the characters of printf's "%*.*E" (right-aligned in
+/// `width`, `digits` after the point, upper case, NAN/INF as printf), the exponent letter D for D
+/// formats. std::to_chars with a precision is printf's %.*e in the C locale, several times
+/// faster: the mode datasets are millions of these numbers.
+void append_fortran_real(std::string& text, double value, int width, int digits, char exponent) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%*.*E", width, digits, value);
-  std::string text(buffer);
-  if (exponent != 'E') std::replace(text.begin(), text.end(), 'E', exponent);
+  const std::to_chars_result written =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific, digits);
+  CARBODY_ASSERT(written.ec == std::errc());
+  const char* end = written.ptr;
+  const auto length = static_cast<int>(end - buffer);
+  if (length < width) text.append(static_cast<std::size_t>(width - length), ' ');
+  for (const char* c = buffer; c != end; ++c) {
+    const char upper = (*c >= 'a' && *c <= 'z') ? static_cast<char>(*c - 'a' + 'A') : *c;
+    text.push_back(upper == 'E' ? exponent : upper);
+  }
+}
+
+std::string fortran_real(double value, int width, int digits, char exponent) {
+  std::string text;
+  append_fortran_real(text, value, width, digits, exponent);
   return text;
+}
+
+/// Appends the integer right-aligned in `width` (printf's "%*ld").
+void append_integer(std::string& text, long value, int width) {
+  char buffer[32];
+  const std::to_chars_result written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  CARBODY_ASSERT(written.ec == std::errc());
+  const char* end = written.ptr;
+  const auto length = static_cast<int>(end - buffer);
+  if (length < width) text.append(static_cast<std::size_t>(width - length), ' ');
+  text.append(buffer, static_cast<std::size_t>(end - buffer));
 }
 
 std::string id_line(std::string text) {
@@ -86,14 +113,17 @@ void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHea
       out << fortran_real(shapes.frequency_hz[m], 13, 5, 'E') << fortran_real(1.0, 13, 5, 'E')
           << fortran_real(shapes.damping_ratio[m], 13, 5, 'E') << fortran_real(0.0, 13, 5, 'E')
           << "\n";
+      std::string record;  // one point's two records, written at once
       for (int p = 0; p < shapes.n_points(); ++p) {
-        std::snprintf(line, sizeof line, "%10ld\n", shapes.point_ids[p]);
-        out << line;
+        record.clear();
+        append_integer(record, shapes.point_ids[p], 10);
+        record.push_back('\n');
         for (int k = 0; k < n_values; ++k) {
           const int c = k < 3 ? translations[p][k] : rotations[p][k - 3];
-          out << fortran_real(shapes.values(c, m), 13, 5, 'E');
+          append_fortran_real(record, shapes.values(c, m), 13, 5, 'E');
         }
-        out << "\n";
+        record.push_back('\n');
+        out.write(record.data(), static_cast<std::streamsize>(record.size()));
       }
       out << kDelimiter << "\n";
     }

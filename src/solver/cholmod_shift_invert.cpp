@@ -76,6 +76,14 @@ double CholmodShiftInvert::factor_gb() const {
   return (8.0 * static_cast<double>(L.xsize) + 4.0 * integers) / 1e9;
 }
 
+std::vector<int> CholmodShiftInvert::pivot_order() const {
+  if (!m_analysed || m_factor == nullptr || m_factor->factor() == nullptr) return {};
+  const cholmod_factor& L = *m_factor->factor();
+  if (L.Perm == nullptr) return {};
+  const int* perm = static_cast<const int*>(L.Perm);
+  return std::vector<int>(perm, perm + L.n);
+}
+
 void CholmodShiftInvert::set_shift(double sigma) {
   m_factorized = false;
   // A(σ) = K − σM on the union pattern. Eigen's sparse difference keeps every structural entry of

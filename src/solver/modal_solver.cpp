@@ -389,7 +389,8 @@ ModalResult solve_single_shift(const SparseMatrix& K, const SparseMatrix& M,
                                const ProgressLog& log, const BandPlan& plan,
                                const CountFunction& counted_sturm,
                                const NoteFunction& null_pivot_note, std::string& notes,
-                               double sigma, bool shift_from_band, ModalResult& result) {
+                               double sigma, bool shift_from_band, std::vector<int>& pivot_order,
+                               ModalResult& result) {
   const Index n = K.rows();
   CholmodShiftInvert inverse(K, M);
   SingleShift s{K, M, options, log, plan, result, inverse, sigma};
@@ -434,6 +435,8 @@ ModalResult solve_single_shift(const SparseMatrix& K, const SparseMatrix& M,
     result.n_requested = static_cast<int>(nev);
     if (attempt == 1 && !factorize_at_shift(s, error))
       return finish_empty(K, M, result, ModalStatus::FactorizationFailed, error);
+    // The certificate's counts factorise the same pattern: CHOLMOD's order spares them METIS.
+    if (attempt == 1) pivot_order = inverse.pivot_order();
     log("attempt ", attempt, " of ", options.max_attempts, ", ", n_locked, " locked mode(s)");
 
     LanczosRun run;
@@ -513,8 +516,10 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   log("modal solve: ", describe(request), " (", request.source.where, "); n=", n,
       ", nnz(K)=", K.nonZeros(), ", nnz(M)=", M.nonZeros(), " (lower), RSS ", current_rss_gb(),
       " GB");
-  const CountFunction counted_sturm =
-      timed_count([&](double shift) { return sturm_count(K, M, shift); }, result.timings.sturm);
+  // Filled with the CHOLMOD factor's pivot order once there is one (solve_single_shift).
+  std::vector<int> pivot_order;
+  const CountFunction counted_sturm = timed_count(
+      [&](double shift) { return sturm_count(K, M, shift, pivot_order); }, result.timings.sturm);
   std::string notes;
   const NoteFunction null_pivot_note = null_pivot_noter(notes);
 
@@ -540,7 +545,7 @@ ModalResult solve_modal(const SparseMatrix& K, const SparseMatrix& M, const Moda
   }
   // 2.–5. Eigensolve, certificate, retries, the result.
   return solve_single_shift(K, M, request, options, log, plan, counted_sturm, null_pivot_note,
-                            notes, sigma, shift_from_band, result);
+                            notes, sigma, shift_from_band, pivot_order, result);
 }
 
 void compute_modal_residuals(const SparseMatrix& K, const SparseMatrix& M, ModalResult& result) {

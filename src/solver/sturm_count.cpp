@@ -15,7 +15,9 @@
 /// to the factorisation (no iterative refinement, ICNTL(10) = 0, nor error analysis, ICNTL(11) =
 /// 0), so they are freed right after it. Ordering reuse: after the first analysis MUMPS returns
 /// its symmetric permutation SYM_PERM; later factorisations pass it as PERM_IN (ICNTL(7) = 1) and
-/// skip METIS, whose cost grows like a large fraction of a factorisation at millions of DOF.
+/// skip METIS, whose cost grows like a large fraction of a factorisation at millions of DOF. A
+/// caller holding a fill-reducing order of the same pattern (CHOLMOD's, use_pivot_order) gives it
+/// before the first factorisation, which then skips METIS as well.
 #include <dmumps_c.h>
 #ifdef CARBODY_MUMPS_MPI
 #include <mpi.h>
@@ -155,6 +157,21 @@ void MumpsShiftInvert::release() {
   dmumps_c(&m_instance->id);
   m_instance.reset();
   m_factor_entries = 0.0;
+}
+
+void MumpsShiftInvert::use_pivot_order(const std::vector<int>& pivot_order) {
+  const Eigen::Index n = m_K.rows();
+  if (static_cast<Eigen::Index>(pivot_order.size()) != n) return;
+  // PERM_IN(i) is the (1-based) position of equation i in the pivot sequence.
+  std::vector<int> positions(pivot_order.size(), 0);
+  for (std::size_t k = 0; k < pivot_order.size(); ++k) {
+    const int equation = pivot_order[k];
+    CARBODY_REQUIRE(equation >= 0 && equation < n && positions[equation] == 0,
+                    "MumpsShiftInvert::use_pivot_order: entry "
+                        << k << " (" << equation << ") is not a permutation of 0…" << n - 1);
+    positions[equation] = static_cast<int>(k) + 1;
+  }
+  m_ordering = std::move(positions);
 }
 
 SturmCountResult MumpsShiftInvert::factorize(double shift_omega2, Use use) {
@@ -300,6 +317,16 @@ SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, doubl
                   "sturm_count: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
                                      << "x" << M.cols() << ") must be square and of the same size");
   MumpsShiftInvert factor(K, M);
+  return factor.factorize(shift_omega2, MumpsShiftInvert::Use::CountOnly);
+}
+
+SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2,
+                             const std::vector<int>& pivot_order) {
+  CARBODY_REQUIRE(K.rows() == K.cols() && M.rows() == M.cols() && K.rows() == M.rows(),
+                  "sturm_count: K (" << K.rows() << "x" << K.cols() << ") and M (" << M.rows()
+                                     << "x" << M.cols() << ") must be square and of the same size");
+  MumpsShiftInvert factor(K, M);
+  factor.use_pivot_order(pivot_order);
   return factor.factorize(shift_omega2, MumpsShiftInvert::Use::CountOnly);
 }
 

@@ -6,6 +6,7 @@
 #include <carbody/core/dense_blas.hpp>
 #include <carbody/core/types.hpp>
 #include <memory>
+#include <vector>
 
 namespace carbody {
 
@@ -33,6 +34,11 @@ class CholmodShiftInvert {
   /// supernode's diagonal block is stored as a full square, and the relaxed amalgamation adds
   /// explicit zeros, so this exceeds 8·lnz) and their integer parts; 0 when not factorised.
   double factor_gb() const;
+  /// The fill-reducing pivot order of the analysis (CHOLMOD's Perm, METIS + postorder, 0-based:
+  /// entry k is the k-th equation eliminated); empty before the first set_shift(). The pattern of
+  /// K − sM is the same for every s, so a MUMPS LDLᵀ at another shift can use it
+  /// (MumpsShiftInvert::use_pivot_order) instead of ordering again.
+  std::vector<int> pivot_order() const;
   /// y = (K − σM)⁻¹ x (x_in, y_out: arrays of rows() entries).
   void perform_op(const double* x_in, double* y_out) const;
   /// Block solve Y = (K − σM)⁻¹ X.

@@ -53,6 +53,12 @@ class MumpsShiftInvert {
   SturmCountResult factorize(double shift_omega2, Use use = Use::Solves);
   /// Frees the factor (the ordering is kept).
   void release();
+  /// Uses `pivot_order` (0-based: pivot_order[k] is the k-th equation eliminated, a permutation
+  /// of 0 … rows() − 1, e.g. CHOLMOD's fill-reducing order of the same pattern) as the ordering of
+  /// the next factorisations (PERM_IN, ICNTL(7) = 1) instead of MUMPS' own METIS run. Any
+  /// symmetric permutation leaves the inertia unchanged (a congruence); only fill and time
+  /// depend on it. An empty vector, or one of the wrong size, is ignored.
+  void use_pivot_order(const std::vector<int>& pivot_order);
   bool factorized() const;
   double shift() const { return m_shift; }
   Eigen::Index rows() const { return m_K.rows(); }
@@ -83,5 +89,9 @@ class MumpsShiftInvert {
 /// Inertia of K − shift·M (a count-only MUMPS factorisation, see MumpsShiftInvert::Use). K, M:
 /// lower triangles, same dimension.
 SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2);
+/// The same count with a fill-reducing pivot order already computed for the pattern of K ∪ M
+/// (MumpsShiftInvert::use_pivot_order; empty: MUMPS orders with METIS).
+SturmCountResult sturm_count(const SparseMatrix& K, const SparseMatrix& M, double shift_omega2,
+                             const std::vector<int>& pivot_order);
 
 }  // namespace carbody

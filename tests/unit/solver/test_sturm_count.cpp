@@ -3,7 +3,9 @@
 
 #include <Eigen/Dense>
 #include <carbody/core/error.hpp>
+#include <carbody/solver/cholmod_shift_invert.hpp>
 #include <carbody/solver/sturm_count.hpp>
+#include <numeric>
 #include <vector>
 
 #include "chain_matrices.hpp"
@@ -65,6 +67,34 @@ TEST(SturmCount, FixedFreeChainMatchesAnalyticSpectrum) {
   }
   const SturmCountResult all = sturm_count(K, M, 1.01 * omega2.back());
   EXPECT_EQ(all.negative_pivots, n);
+}
+
+TEST(SturmCount, GivenPivotOrderCountsTheSame) {
+  // Any symmetric permutation is a congruence: CHOLMOD's fill-reducing order of the pattern, or
+  // the reversed sequence, gives MUMPS the same inertia as its own METIS order.
+  const int n = 300;
+  const double k = 1e6, m = 2.0;
+  const SparseMatrix K = test::fixed_free_chain_stiffness(n, k);
+  const SparseMatrix M = test::consistent_rod_mass(n, m);
+  const std::vector<double> omega2 = test::consistent_rod_omega2(n, k, m);
+  CholmodShiftInvert cholmod(K, M);
+  EXPECT_TRUE(cholmod.pivot_order().empty());
+  cholmod.set_shift(-1.0);
+  const std::vector<int> fill_order = cholmod.pivot_order();
+  ASSERT_EQ(static_cast<int>(fill_order.size()), n);
+  std::vector<int> reversed(n);
+  std::iota(reversed.rbegin(), reversed.rend(), 0);
+  for (int below : {1, 17, 150}) {
+    const double shift = 0.5 * (omega2[below - 1] + omega2[below]);
+    for (const std::vector<int>& order : {fill_order, reversed, std::vector<int>{}}) {
+      const SturmCountResult count = sturm_count(K, M, shift, order);
+      ASSERT_TRUE(count.ok) << count.message;
+      EXPECT_EQ(count.negative_pivots, below);
+    }
+  }
+  std::vector<int> repeated = reversed;
+  repeated[0] = repeated[1];
+  EXPECT_THROW(sturm_count(K, M, omega2[0], repeated), InputError);
 }
 
 TEST(SturmCount, ConsistentMassRodMatchesAnalyticSpectrum) {
