@@ -2,6 +2,7 @@
 #include <carbody/core/atomic_file.hpp>
 #include <carbody/core/error.hpp>
 #include <carbody/io/uff.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,13 +16,39 @@ namespace {
 
 constexpr const char* kDelimiter = "    -1";
 
-/// Fortran Ew.d / Dw.d: printf's %E with the exponent letter D for D formats.
-std::string fortran_real(double value, int width, int digits, char exponent) {
+/// Appends Fortran Ew.d / Dw.d to `text`: the characters of printf's "%*.*E" (right-aligned in
+/// `width`, `digits` after the point, upper case, NAN/INF as printf), the exponent letter D for D
+/// formats. std::to_chars with a precision is printf's %.*e in the C locale, several times
+/// faster: the mode datasets are millions of these numbers.
+void append_fortran_real(std::string& text, double value, int width, int digits, char exponent) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%*.*E", width, digits, value);
-  std::string text(buffer);
-  if (exponent != 'E') std::replace(text.begin(), text.end(), 'E', exponent);
+  const std::to_chars_result written =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific, digits);
+  CARBODY_ASSERT(written.ec == std::errc());
+  const char* end = written.ptr;
+  const auto length = static_cast<int>(end - buffer);
+  if (length < width) text.append(static_cast<std::size_t>(width - length), ' ');
+  for (const char* c = buffer; c != end; ++c) {
+    const char upper = (*c >= 'a' && *c <= 'z') ? static_cast<char>(*c - 'a' + 'A') : *c;
+    text.push_back(upper == 'E' ? exponent : upper);
+  }
+}
+
+std::string fortran_real(double value, int width, int digits, char exponent) {
+  std::string text;
+  append_fortran_real(text, value, width, digits, exponent);
   return text;
+}
+
+/// Appends the integer right-aligned in `width` (printf's "%*ld").
+void append_integer(std::string& text, long value, int width) {
+  char buffer[32];
+  const std::to_chars_result written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  CARBODY_ASSERT(written.ec == std::errc());
+  const char* end = written.ptr;
+  const auto length = static_cast<int>(end - buffer);
+  if (length < width) text.append(static_cast<std::size_t>(width - length), ' ');
+  text.append(buffer, static_cast<std::size_t>(end - buffer));
 }
 
 std::string id_line(std::string text) {
@@ -30,10 +57,13 @@ std::string id_line(std::string text) {
   return text;
 }
 
-}  // namespace
-
-void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHeader& header) {
-  shapes.check();
+/// write_uff with the values of mode m at channel c in values(c, m) instead of shapes.values
+/// (the FE modes are written from SolveOutcome::nodal_modes without a copy).
+void write_uff_values(const std::string& path, const ModeShapeSet& shapes,
+                      const Eigen::MatrixXd& values, const UffHeader& header) {
+  CARBODY_REQUIRE(values.rows() == shapes.n_channels() && values.cols() == shapes.n_modes(),
+                  path << ": " << values.rows() << " × " << values.cols() << " values for "
+                       << shapes.n_channels() << " channels and " << shapes.n_modes() << " modes");
   const std::vector<std::array<int, 3>> translations = shapes.translation_channels();
   std::vector<std::array<int, 3>> rotations(shapes.n_points(), {{-1, -1, -1}});
   for (int c = 0; c < shapes.n_channels(); ++c) {
@@ -86,18 +116,58 @@ void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHea
       out << fortran_real(shapes.frequency_hz[m], 13, 5, 'E') << fortran_real(1.0, 13, 5, 'E')
           << fortran_real(shapes.damping_ratio[m], 13, 5, 'E') << fortran_real(0.0, 13, 5, 'E')
           << "\n";
+      std::string record;  // one point's two records, written at once
       for (int p = 0; p < shapes.n_points(); ++p) {
-        std::snprintf(line, sizeof line, "%10ld\n", shapes.point_ids[p]);
-        out << line;
+        record.clear();
+        append_integer(record, shapes.point_ids[p], 10);
+        record.push_back('\n');
         for (int k = 0; k < n_values; ++k) {
           const int c = k < 3 ? translations[p][k] : rotations[p][k - 3];
-          out << fortran_real(shapes.values(c, m), 13, 5, 'E');
+          append_fortran_real(record, values(c, m), 13, 5, 'E');
         }
-        out << "\n";
+        record.push_back('\n');
+        out.write(record.data(), static_cast<std::streamsize>(record.size()));
       }
       out << kDelimiter << "\n";
     }
   });
+}
+
+/// The points and channels of nodal_mode_shapes, its values left empty.
+ModeShapeSet nodal_channels(const Mesh& mesh, const std::vector<double>& frequency_hz,
+                            const std::vector<std::string>& labels) {
+  ModeShapeSet shapes;
+  shapes.source = "FE modes";
+  for (int node = 0; node < mesh.n_nodes(); ++node) {
+    const int p = shapes.add_point(mesh.node_id(node), mesh.coordinates(node));
+    for (int d = 0; d < kDofsPerNode; ++d) shapes.add_channel(p, Vec3::Unit(d % 3), d >= 3);
+  }
+  shapes.frequency_hz = frequency_hz;
+  shapes.damping_ratio.assign(frequency_hz.size(), 0.0);
+  shapes.labels = labels;
+  shapes.labels.resize(frequency_hz.size());
+  return shapes;
+}
+
+}  // namespace
+
+void write_uff(const std::string& path, const ModeShapeSet& shapes, const UffHeader& header) {
+  shapes.check();
+  write_uff_values(path, shapes, shapes.values, header);
+}
+
+ModeShapeSet nodal_mode_shapes(const Mesh& mesh, const Eigen::MatrixXd& nodal_modes,
+                               const std::vector<double>& frequency_hz,
+                               const std::vector<std::string>& labels) {
+  CARBODY_REQUIRE(
+      static_cast<Eigen::Index>(frequency_hz.size()) == nodal_modes.cols() &&
+          nodal_modes.rows() == static_cast<Eigen::Index>(kDofsPerNode) * mesh.n_nodes(),
+      "nodal mode shapes: " << frequency_hz.size() << " frequencies for " << nodal_modes.cols()
+                            << " modes of " << nodal_modes.rows() << " values, " << mesh.n_nodes()
+                            << " nodes");
+  ModeShapeSet shapes = nodal_channels(mesh, frequency_hz, labels);
+  shapes.values = nodal_modes;  // channel 6·node + d is row 6·node + d
+  return shapes;
 }
 
 void write_uff_modes(const std::string& path, const Model& model, const SolveOutcome& outcome) {
@@ -107,10 +177,11 @@ void write_uff_modes(const std::string& path, const Model& model, const SolveOut
     frequencies.push_back(frequency_hz(outcome.modal.omega2(m)));
     labels.push_back(m < static_cast<int>(outcome.labels.size()) ? outcome.labels[m].text() : "");
   }
-  CARBODY_REQUIRE(outcome.dofs, path << ": the solve outcome has no DofMap");
-  const ModeShapeSet shapes =
-      nodal_mode_shapes(model.mesh, *outcome.dofs, outcome.modal.modes, frequencies, labels);
-  write_uff(path, shapes, {model.source, "mass-normalised modes (phi^T M phi = 1), SI: m, rad"});
+  // The channels of every node without a copy of the shapes (~2 GB at 3.7M equations): channel
+  // 6·node + d is row 6·node + d of nodal_modes.
+  const ModeShapeSet channels = nodal_channels(model.mesh, frequencies, labels);
+  write_uff_values(path, channels, outcome.nodal_modes,
+                   {model.source, "mass-normalised modes (phi^T M phi = 1), SI: m, rad"});
 }
 
 namespace {
