@@ -109,8 +109,8 @@ void post_process(const Model& model, const DofMap& dofs, const SymmetricOperato
   outcome.rigid =
       check_rigid_modes(K, M, rigid, outcome.modal, model.mesh, dofs, rigid_threshold_hz);
   outcome.participation = participation(M, outcome.modal.modes, rigid);
-  outcome.labels = label_modes(model, dofs, outcome.modal);
   expand_modes(dofs, outcome);
+  outcome.labels = label_modes(model, outcome.nodal_modes);
 }
 
 void add_solver_timings(SolveOutcome& outcome) {

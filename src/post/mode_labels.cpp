@@ -1,5 +1,6 @@
 #include <Eigen/QR>
 #include <algorithm>
+#include <carbody/core/error.hpp>
 #include <carbody/post/mode_labels.hpp>
 #include <cmath>
 #include <iomanip>
@@ -455,18 +456,19 @@ void label_translation_mode(const Model& model, const MassModel& parts, const Se
 
 }  // namespace
 
-std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs,
-                                   const ModalResult& result, const ModeLabelOptions& options) {
+std::vector<ModeLabel> label_modes(const Model& model, const Eigen::MatrixXd& nodal_modes,
+                                   const ModeLabelOptions& options) {
   const int n_nodes = model.mesh.n_nodes();
+  CARBODY_ASSERT(nodal_modes.rows() == static_cast<Eigen::Index>(kDofsPerNode) * n_nodes);
   MassModel parts = mass_model(model);
-  std::vector<ModeLabel> labels(result.n_modes());
+  std::vector<ModeLabel> labels(static_cast<std::size_t>(nodal_modes.cols()));
   if (parts.massive.empty()) return labels;
   parts.center /= parts.total_mass;
   const Sections sections = body_sections(model.mesh, parts, options.n_sections);
 
-  for (int mode = 0; mode < result.n_modes(); ++mode) {
-    ModeLabel& label = labels[mode];
-    const Eigen::VectorXd nodal = dofs.expand(result.modes.col(mode));
+  for (Eigen::Index mode = 0; mode < nodal_modes.cols(); ++mode) {
+    ModeLabel& label = labels[static_cast<std::size_t>(mode)];
+    const Eigen::VectorXd nodal = nodal_modes.col(mode);
     Eigen::VectorXd t(3 * n_nodes);
     for (int n = 0; n < n_nodes; ++n) t.segment<3>(3 * n) = nodal.segment<3>(kDofsPerNode * n);
     double kinetic = 0.0;

@@ -178,8 +178,8 @@ int main(int argc, char** argv) {
     outcome.rigid = check_rigid_modes(K_product, M_product, rigid, outcome.modal, model.mesh, dofs,
                                       1e-3 * rigid_reference_hz(outcome.modal));
     outcome.participation = participation(M_product, outcome.modal.modes, rigid);
-    outcome.labels = label_modes(model, dofs, outcome.modal);
     expand_modes(dofs, outcome);
+    outcome.labels = label_modes(model, outcome.nodal_modes);
     outcome.status = outcome.modal.status == ModalStatus::Converged
                          ? (outcome.rigid.ok ? SolveStatus::Ok : SolveStatus::RigidModeMismatch)
                          : solve_status(outcome.modal.status);

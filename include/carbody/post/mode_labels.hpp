@@ -38,9 +38,8 @@
 ///     along x (free-free: 2 nodes → 1st bending, 1 node → 1st torsion).
 /// Limitation: assumes a car body elongated along global x; labels of strongly coupled modes pick
 /// the dominant mechanism and report its fraction.
-#include <carbody/core/modal_result.hpp>
 #include <carbody/core/mode_quantities.hpp>
-#include <carbody/dof/dof_map.hpp>
+#include <carbody/core/types.hpp>
 #include <carbody/model/model.hpp>
 #include <string>
 #include <vector>
@@ -57,7 +56,9 @@ struct ModeLabelOptions {
 };
 
 /// The shares of step 2 are ShapeComponent, the labels ModeLabel (core/mode_quantities.hpp).
-std::vector<ModeLabel> label_modes(const Model& model, const DofMap& dofs,
-                                   const ModalResult& result, const ModeLabelOptions& options = {});
+/// `nodal_modes`: the mass-normalised modes at every node (6·n_nodes × n_modes, node-major, as
+/// SolveOutcome::nodal_modes); one label per column.
+std::vector<ModeLabel> label_modes(const Model& model, const Eigen::MatrixXd& nodal_modes,
+                                   const ModeLabelOptions& options = {});
 
 }  // namespace carbody
