@@ -130,6 +130,7 @@ add_library(carbody_elements
   src/elements/rod.cpp
   src/elements/spring6.cpp
   src/elements/shell_drilling.cpp
+  src/elements/shell_membrane.cpp
   src/elements/shell_mitc4.cpp
   src/elements/shell_tri3.cpp
 )

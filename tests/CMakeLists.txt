@@ -19,6 +19,7 @@ carbody_add_gtest(test_core LABEL unit
     unit/elements/test_point_mass_spring.cpp
     unit/elements/test_shell_mitc4.cpp
     unit/elements/test_shell_tri3.cpp
+    unit/elements/test_shell_membrane.cpp
     unit/elements/test_shell_obstacle_course.cpp
     unit/elements/test_element_contract.cpp
     unit/elements/test_rod.cpp
@@ -74,6 +75,7 @@ carbody_add_gtest(test_pipeline LABEL regression
     regression/test_spring_mass.cpp
     regression/test_beams.cpp
     regression/test_rods.cpp
+    regression/test_membranes.cpp
     regression/test_process_memory.cpp
     regression/test_cli.cpp
     regression/test_mode_labels.cpp

@@ -77,6 +77,35 @@ FacetGeometry<3> triangle_facet(const std::array<Vec3, 3>& xyz) {
   return geometry;
 }
 
+BilinearPoint bilinear_point(double xi, double eta, const FacetGeometry<4>& geometry) {
+  BilinearPoint point;
+  for (int i = 0; i < 4; ++i) {
+    point.shape(i) = 0.25 * (1.0 + kQuadCornerXi[i] * xi) * (1.0 + kQuadCornerEta[i] * eta);
+    point.dshape_dxi(i) = 0.25 * kQuadCornerXi[i] * (1.0 + kQuadCornerEta[i] * eta);
+    point.dshape_deta(i) = 0.25 * kQuadCornerEta[i] * (1.0 + kQuadCornerXi[i] * xi);
+  }
+  const NodalVector<4> x = Eigen::Map<const NodalVector<4>>(geometry.x.data());
+  const NodalVector<4> y = Eigen::Map<const NodalVector<4>>(geometry.y.data());
+  point.jacobian << point.dshape_dxi.dot(x), point.dshape_dxi.dot(y), point.dshape_deta.dot(x),
+      point.dshape_deta.dot(y);
+  return point;
+}
+
+TriangleGradients triangle_gradients(const FacetGeometry<3>& geometry) {
+  const auto& x = geometry.x;
+  const auto& y = geometry.y;
+  TriangleGradients result;
+  const double twice_area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  CARBODY_ASSERT(twice_area > 0.0);  // triangle_facet orients n so that the nodes turn CCW
+  result.area = 0.5 * twice_area;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    result.dshape_dx(i) = (y[j] - y[k]) / twice_area;
+    result.dshape_dy(i) = (x[k] - x[j]) / twice_area;
+  }
+  return result;
+}
+
 template <int N>
 FacetMatrix<N> combine_membrane_plate(const PartMatrix<N>& membrane, const PartMatrix<N>& plate) {
   // Positions in the node block (u v w θx θy θz) of the membrane DOFs (u, v, θz) and of the plate

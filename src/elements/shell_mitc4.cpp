@@ -12,36 +12,15 @@ using shell::PartRows;
 using Vec4 = Eigen::Vector4d;
 constexpr int kNodes = 4;
 
-// Natural coordinates of the corners (counter-clockwise).
-constexpr std::array<double, 4> kXiNode = {-1.0, 1.0, 1.0, -1.0};
-constexpr std::array<double, 4> kEtaNode = {-1.0, -1.0, 1.0, 1.0};
-
-/// Bilinear corner functions Nᵢ = ¼(1 + ξᵢξ)(1 + ηᵢη), their natural derivatives, and the
-/// Jacobian J = [[x,ξ, y,ξ], [x,η, y,η]] of the projected facet at (ξ, η).
-struct QuadPoint {
-  Vec4 shape, dshape_dxi, dshape_deta;
-  Eigen::Matrix2d jacobian;
-};
-
-QuadPoint evaluate(double xi, double eta, const shell::FacetGeometry<kNodes>& geometry) {
-  QuadPoint point;
-  for (int i = 0; i < kNodes; ++i) {
-    point.shape(i) = 0.25 * (1.0 + kXiNode[i] * xi) * (1.0 + kEtaNode[i] * eta);
-    point.dshape_dxi(i) = 0.25 * kXiNode[i] * (1.0 + kEtaNode[i] * eta);
-    point.dshape_deta(i) = 0.25 * kEtaNode[i] * (1.0 + kXiNode[i] * xi);
-  }
-  const Vec4 x = Eigen::Map<const Vec4>(geometry.x.data());
-  const Vec4 y = Eigen::Map<const Vec4>(geometry.y.data());
-  point.jacobian << point.dshape_dxi.dot(x), point.dshape_dxi.dot(y), point.dshape_deta.dot(x),
-      point.dshape_deta.dot(y);
-  return point;
-}
+using shell::kQuadCornerEta;
+using shell::kQuadCornerXi;
+using QuadPoint = shell::BilinearPoint;
 
 /// Covariant transverse shear γ_ξ (direction 0) or γ_η (direction 1) at (ξ, η) as a row over the
 /// plate DOFs: γ_α = w,α + x,α θy − y,α θx (βx = θy, βy = −θx).
 PartRows<1, kNodes> covariant_shear(double xi, double eta, int direction,
                                     const shell::FacetGeometry<kNodes>& geometry) {
-  const QuadPoint point = evaluate(xi, eta, geometry);
+  const QuadPoint point = shell::bilinear_point(xi, eta, geometry);
   const Vec4& dshape = direction == 0 ? point.dshape_dxi : point.dshape_deta;
   const double x_alpha = point.jacobian(direction, 0), y_alpha = point.jacobian(direction, 1);
   PartRows<1, kNodes> row = PartRows<1, kNodes>::Zero();
@@ -89,7 +68,7 @@ struct CartesianPoint {
 
 CartesianPoint evaluate_cartesian(double xi, double eta,
                                   const shell::FacetGeometry<kNodes>& geometry) {
-  const QuadPoint point = evaluate(xi, eta, geometry);
+  const QuadPoint point = shell::bilinear_point(xi, eta, geometry);
   CartesianPoint result;
   result.shape = point.shape;
   result.det_jacobian = point.jacobian.determinant();
@@ -174,7 +153,7 @@ ElementMatrices<4> shell_mitc4(const std::array<Vec3, 4>& xyz, const ShellSectio
   Eigen::Matrix<double, kNodes, kNodes> shape_gram = Eigen::Matrix<double, kNodes, kNodes>::Zero();
   const double gauss = 1.0 / std::sqrt(3.0);  // 2×2 Gauss–Legendre at (±g, ±g), unit weights
   for (int gp = 0; gp < 4; ++gp) {
-    const double xi = kXiNode[gp] * gauss, eta = kEtaNode[gp] * gauss;
+    const double xi = kQuadCornerXi[gp] * gauss, eta = kQuadCornerEta[gp] * gauss;
     const CartesianPoint point = evaluate_cartesian(xi, eta, geometry);
     const double weight = point.det_jacobian;
 
@@ -214,7 +193,7 @@ ElementMatrices<4> shell_mitc4(const std::array<Vec3, 4>& xyz, const ShellSectio
     const double gauss_weight[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
-        const QuadPoint point = evaluate(abscissa[a], abscissa[b], geometry);
+        const QuadPoint point = shell::bilinear_point(abscissa[a], abscissa[b], geometry);
         shell::add_btdb(
             deflection_gram,
             shell::kinetic_deflection_row<kNodes>(

@@ -10,27 +10,7 @@ namespace {
 using shell::PartRows;
 constexpr int kNodes = 3;
 
-/// Linear area coordinates Lᵢ of the facet: constant gradients ∂Lᵢ/∂x = bᵢ/2A, ∂Lᵢ/∂y = cᵢ/2A
-/// with bᵢ = y_j − y_k, cᵢ = x_k − x_j (i, j, k cyclic).
-struct TriangleGradients {
-  Eigen::Vector3d dshape_dx, dshape_dy;
-  double area = 0.0;
-};
-
-TriangleGradients gradients(const shell::FacetGeometry<kNodes>& geometry) {
-  const auto& x = geometry.x;
-  const auto& y = geometry.y;
-  TriangleGradients result;
-  const double twice_area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
-  CARBODY_ASSERT(twice_area > 0.0);  // triangle_facet orients n so that the nodes turn CCW
-  result.area = 0.5 * twice_area;
-  for (int i = 0; i < kNodes; ++i) {
-    const int j = (i + 1) % kNodes, k = (i + 2) % kNodes;
-    result.dshape_dx(i) = (y[j] - y[k]) / twice_area;
-    result.dshape_dy(i) = (x[k] - x[j]) / twice_area;
-  }
-  return result;
-}
+using shell::TriangleGradients;
 
 /// DKT: βx and βy at the 6 nodes (corners 0–2, midsides 3–5 of edges 0→1, 1→2, 2→0) as rows over
 /// the 9 plate DOFs (see the header for the Kirchhoff constraints).
@@ -69,7 +49,7 @@ ElementMatrices<3> shell_tri3(const std::array<Vec3, 3>& xyz, const ShellSection
                               MassScheme mass) {
   shell::require_valid_section(section, "shell_tri3");
   const shell::FacetGeometry<kNodes> geometry = shell::triangle_facet(xyz);
-  const TriangleGradients grad = gradients(geometry);
+  const TriangleGradients grad = shell::triangle_gradients(geometry);
   const DktRotations beta = dkt_rotations(geometry);
 
   const Mat3 D_membrane = membrane_rigidity(section);

@@ -54,8 +54,9 @@ struct BeamPropertyData {
 struct ShellPropertyData {
   const Card* card = nullptr;
   long mid = 0;
-  double thickness = 0.0;  ///< [deck length]
-  double nsm = 0.0;        ///< [deck mass / area]
+  double thickness = 0.0;      ///< [deck length]
+  double nsm = 0.0;            ///< [deck mass / area]
+  bool membrane_only = false;  ///< MID1 without MID2 (ShellSection::membrane_only)
 };
 
 struct BushPropertyData {

@@ -34,6 +34,9 @@ void BdfBuilder::read_shells() {
                                        "PCOMP/PCOMPG laminates are not supported)");
       for (int k = 0; k < n; ++k) nodes[k] = node(card->integer(2 + k, "Gi"), *card, "Gi");
       const double zoffs = card->real_or(quad ? 7 : 6, 0.0, "ZOFFS");
+      CARBODY_REQUIRE(zoffs == 0.0 || !prop->second.membrane_only,
+                      card->where() << ": ZOFFS = " << zoffs << " on a membrane-only PSHELL " << pid
+                                    << " (an offset needs MID1 and MID2)");
       double thickness = prop->second.thickness;
       const std::size_t tflag_at = quad ? 9 : 9;
       std::vector<double> corners;
@@ -72,6 +75,7 @@ void BdfBuilder::read_shells() {
     section.material = material(p.mid, *p.card).si;
     section.thickness = v.thickness * m_units.length;
     section.offset = v.offset * m_units.length;
+    section.membrane_only = p.membrane_only;
     if (p.nsm != 0.0) {
       // Non-structural mass per area folded into the density (exact in translation).
       section.material.rho += p.nsm * m_wtmass * m_units.areal_density() / section.thickness;

@@ -78,17 +78,29 @@ void BdfBuilder::read_properties() {
     p.card = card;
     const auto mid1 = card->optional_integer(1, "MID1");
     const auto mid2 = card->optional_integer(3, "MID2");
-    CARBODY_REQUIRE(mid1 && mid2, card->where()
-                                      << ": PSHELL needs MID1 (membrane) and MID2 (bending); "
-                                         "membrane-only or bending-only shells are not supported");
+    CARBODY_REQUIRE(mid1, card->where()
+                              << ": PSHELL without MID1 (membrane): bending-only shells are not "
+                                 "supported (give MID1, or MID1 alone for a membrane)");
     p.mid = *mid1;
     p.thickness = card->real(2, "T");
+    CARBODY_REQUIRE(card->blank(10) || card->integer(10, "MID4") == 0,
+                    card->where() << ": MID4 (membrane-bending coupling) is not supported");
+    p.nsm = card->real_or(7, 0.0, "NSM");
+    if (!mid2) {
+      // MID1 alone: the membrane of Nastran's QUAD4/TRIA3, no bending, shear or drilling
+      // (elements/shell_membrane.hpp); 12I/T**3, MID3 and TS/T describe the bending part.
+      p.membrane_only = true;
+      m_notes.push_back(card->where() +
+                        ": MID2 blank: membrane only (no bending, transverse shear or drilling "
+                        "stiffness; the rotations of nodes held by membranes alone have no "
+                        "equation, as under Nastran's AUTOSPC)");
+      m_shell_properties[id] = p;
+      continue;
+    }
     CARBODY_REQUIRE(card->real_or(4, 1.0, "12I/T**3") == 1.0 ||
                         std::abs(card->real(4, "12I/T**3") - 1.0) < 1e-6,
                     card->where() << ": 12I/T**3 = " << card->text(4)
                                   << " (scaled bending stiffness) is not supported");
-    CARBODY_REQUIRE(card->blank(10) || card->integer(10, "MID4") == 0,
-                    card->where() << ": MID4 (membrane-bending coupling) is not supported");
     if (*mid2 != *mid1) {
       const IsotropicMaterial& a = material(*mid1, *card).si;
       const IsotropicMaterial& b = material(*mid2, *card).si;
@@ -106,7 +118,6 @@ void BdfBuilder::read_properties() {
       m_notes.push_back(card->where() + ": TS/T = " + card->text(6) +
                         " ignored (carbody uses 5/6)");
     }
-    p.nsm = card->real_or(7, 0.0, "NSM");
     m_shell_properties[id] = p;
   }
   for (const Card* card : cards("PBAR")) {

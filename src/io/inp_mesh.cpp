@@ -37,17 +37,21 @@ void InpBuilder::read_nodes_and_elements() {
 void InpBuilder::read_elements(const Block& block) {
   const std::string type = to_upper(block.required("TYPE"));
   static const std::map<std::string, int> node_counts = {
-      {"S3", 3},   {"S4", 4},      {"S4R", 4},     {"B31", 2},     {"B31R", 2},    {"T3D2", 2},
-      {"MASS", 1}, {"ROTARYI", 1}, {"SPRINGA", 2}, {"SPRING1", 1}, {"SPRING2", 2}, {"DCOUP3D", 1}};
+      {"S3", 3},      {"S4", 4},      {"S4R", 4},     {"M3D3", 3},    {"M3D4", 4},
+      {"M3D4R", 4},   {"B31", 2},     {"B31R", 2},    {"T3D2", 2},    {"MASS", 1},
+      {"ROTARYI", 1}, {"SPRINGA", 2}, {"SPRING1", 1}, {"SPRING2", 2}, {"DCOUP3D", 1}};
   const auto count = node_counts.find(type);
   CARBODY_REQUIRE(
       count != node_counts.end(),
-      block.where()
-          << ": element type " << type
-          << " is not supported (S3, S4, S4R, B31, B31R, T3D2, MASS, ROTARYI, SPRINGA, SPRING1, "
-             "SPRING2, DCOUP3D)");
+      block.where() << ": element type " << type
+                    << " is not supported (S3, S4, S4R, M3D3, M3D4, M3D4R, B31, B31R, T3D2, MASS, "
+                       "ROTARYI, SPRINGA, SPRING1, SPRING2, DCOUP3D)");
   if (type == "S4R")
     m_notes.push_back(block.where() + ": S4R is modelled with carbody's full-integration MITC4");
+  if (type == "M3D4R")
+    m_notes.push_back(block.where() +
+                      ": M3D4R is modelled with carbody's membrane quad (shear at the centre, "
+                      "elements/shell_membrane.hpp)");
   if (type == "B31R")
     m_notes.push_back(block.where() + ": B31R is modelled as carbody's (exactly integrated) beam");
   const std::string elset = to_upper(block.param("ELSET"));
@@ -66,10 +70,11 @@ void InpBuilder::read_elements(const Block& block) {
     for (int k = 0; k < count->second; ++k) {
       element.nodes.push_back(node(integer(block, line, k + 1, "node"), block.where(at)));
     }
-    if (type == "S3" || type == "S4" || type == "S4R" || type == "B31" || type == "B31R" ||
-        type == "T3D2") {
+    const bool triangle = type == "S3" || type == "M3D3";
+    const bool quad = type == "S4" || type == "S4R" || type == "M3D4" || type == "M3D4R";
+    if (triangle || quad || type == "B31" || type == "B31R" || type == "T3D2") {
       const CellType cell_type =
-          type == "S3" ? CellType::Tri3 : (type[0] == 'S' ? CellType::Quad4 : CellType::Line2);
+          triangle ? CellType::Tri3 : (quad ? CellType::Quad4 : CellType::Line2);
       element.cell = m_model.mesh.add_cell(cell_type, element.nodes, id);
     }
     m_elements[id] = element;

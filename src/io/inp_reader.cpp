@@ -35,7 +35,6 @@ const std::set<std::string> kSkipped = {
     "UNCOUPLEDTEMPERATURE-DISPLACEMENT", "VISCO", "GREEN", "SENSITIVITY", "NOANALYSIS"};
 const std::set<std::string> kUnsupported = {"EQUATION",
                                             "MPC",
-                                            "MEMBRANESECTION",
                                             "TIE",
                                             "CONTACTPAIR",
                                             "PART",
@@ -83,7 +82,8 @@ Model InpBuilder::build() {
         element.has_section || element.type == "DCOUP3D",
         element.where << ": element " << id << " (" << element.type
                       << ") has no section or property "
-                      << "(*SHELL SECTION, *BEAM SECTION, *SOLID SECTION, *MASS, *ROTARY "
+                      << "(*SHELL SECTION, *MEMBRANE SECTION, *BEAM SECTION, *SOLID SECTION, "
+                         "*MASS, *ROTARY "
                          "INERTIA or *SPRING)");
   }
   m_model.notes = m_notes;

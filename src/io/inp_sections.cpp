@@ -1,6 +1,6 @@
 /// The Abaqus/CalculiX reader's materials and sections (InpBuilder, inp_builder.hpp): *MATERIAL
-/// with *ELASTIC and *DENSITY, *SHELL SECTION, *SOLID SECTION of trusses and *BEAM SECTION /
-/// *BEAM GENERAL SECTION (RECT, CIRC, PIPE, BOX, I, GENERAL).
+/// with *ELASTIC and *DENSITY, *SHELL SECTION, *MEMBRANE SECTION, *SOLID SECTION of trusses and
+/// *BEAM SECTION / *BEAM GENERAL SECTION (RECT, CIRC, PIPE, BOX, I, GENERAL).
 #include <algorithm>
 #include <carbody/core/error.hpp>
 #include <carbody/core/limits.hpp>
@@ -147,6 +147,8 @@ void InpBuilder::read_sections() {
       for (long id : ids) cells.push_back(m_elements.at(id).cell);
       add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
                       to_upper(block.required("MATERIAL")), section, cells);
+    } else if (block.keyword == "MEMBRANESECTION") {
+      read_membrane_section(block, used_names);
     } else if (block.keyword == "BEAMSECTION" || block.keyword == "BEAMGENERALSECTION") {
       read_beam_section(block, used_names);
     } else if (block.keyword == "SOLIDSECTION") {
@@ -169,6 +171,26 @@ double InpBuilder::offset_value(const std::string& text, const Block& block) con
   const auto value = parse_real(text);
   CARBODY_REQUIRE(value, block.where() << ": OFFSET=" << text << " must be a number, SPOS or SNEG");
   return *value;
+}
+
+/// *MEMBRANE SECTION of M3D3/M3D4/M3D4R membranes: the thickness on the first data line
+/// (ShellSection::membrane_only, elements/shell_membrane.hpp); a membrane has no offset.
+void InpBuilder::read_membrane_section(const Block& block, std::set<std::string>& used_names) {
+  CARBODY_REQUIRE(!block.has("OFFSET"), block.where()
+                                            << ": OFFSET on a *MEMBRANE SECTION is not supported "
+                                               "(a membrane has no bending to offset)");
+  CARBODY_REQUIRE(!block.has("NODALTHICKNESS"), block.where()
+                                                    << ": NODAL THICKNESS is not supported");
+  const std::vector<long> ids = section_elements(block, {"M3D3", "M3D4", "M3D4R"});
+  CARBODY_REQUIRE(!block.data.empty(), block.where() << ": the thickness line is missing");
+  ShellSection section;
+  section.material = material(block.required("MATERIAL"), block);
+  section.thickness = number(block, block.data[0], 0, "thickness") * m_units.length;
+  section.membrane_only = true;
+  std::vector<int> cells;
+  for (long id : ids) cells.push_back(m_elements.at(id).cell);
+  add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
+                  to_upper(block.required("MATERIAL")), section, cells);
 }
 
 /// *SOLID SECTION of T3D2 trusses: the area on the first data line (blank: 1, as Abaqus and

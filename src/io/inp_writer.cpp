@@ -268,21 +268,24 @@ class InpWriter {
         claim(c, shell.group_name);
         (m_model.mesh.cell(c).type == CellType::Quad4 ? quads : triangles).push_back(c);
       }
-      const std::string elset = name("SH_", shell.group_name);
+      const ShellSection& s = shell.section;
+      // A membrane-only section is CalculiX's membrane (M3D4/M3D3, *MEMBRANE SECTION).
+      const char* quad_type = s.membrane_only ? "M3D4" : "S4";
+      const char* triangle_type = s.membrane_only ? "M3D3" : "S3";
+      const std::string elset = name(s.membrane_only ? "MB_" : "SH_", shell.group_name);
       if (!quads.empty() && !triangles.empty()) {
         const std::string q = name("", elset + "_Q"), t = name("", elset + "_T");
-        write_cells(quads, "S4", CellType::Quad4, q);
-        write_cells(triangles, "S3", CellType::Tri3, t);
+        write_cells(quads, quad_type, CellType::Quad4, q);
+        write_cells(triangles, triangle_type, CellType::Tri3, t);
         m_elements << "*ELSET, ELSET=" << elset << "\n" << q << ", " << t << "\n";
       } else {
         if (quads.empty())
-          write_cells(triangles, "S3", CellType::Tri3, elset);
+          write_cells(triangles, triangle_type, CellType::Tri3, elset);
         else
-          write_cells(quads, "S4", CellType::Quad4, elset);
+          write_cells(quads, quad_type, CellType::Quad4, elset);
       }
-      const ShellSection& s = shell.section;
-      m_sections << "*SHELL SECTION, ELSET=" << elset
-                 << ", MATERIAL=" << material(shell.material_name, s.material);
+      m_sections << (s.membrane_only ? "*MEMBRANE SECTION, ELSET=" : "*SHELL SECTION, ELSET=")
+                 << elset << ", MATERIAL=" << material(shell.material_name, s.material);
       if (s.offset != 0.0) m_sections << ", OFFSET=" << num(-s.offset / s.thickness);
       m_sections << "\n" << num(s.thickness) << "\n";
     }

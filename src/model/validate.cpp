@@ -84,6 +84,12 @@ void check_shells(const Model& model, std::vector<std::string>& problems) {
                    problems);
     check(what, Quantity::Thickness, shell.section.thickness, problems);
     check(what, Quantity::ShellOffset, shell.section.offset, problems);
+    if (shell.section.membrane_only && shell.section.offset != 0.0) {
+      std::ostringstream message;
+      message << what << ": offset " << shell.section.offset
+              << " m on a membrane-only section (an offset needs bending stiffness)";
+      problems.push_back(message.str());
+    }
     if (shell.group >= 0) check_cells(model, shell.group, what, true, problems);
   }
 }

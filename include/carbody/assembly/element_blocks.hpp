@@ -15,6 +15,7 @@
 #include <carbody/core/error.hpp>
 #include <carbody/elements/element_kernels.hpp>
 #include <carbody/elements/rod.hpp>
+#include <carbody/elements/shell_membrane.hpp>
 #include <carbody/model/model.hpp>
 #include <string>
 #include <tuple>
@@ -52,16 +53,24 @@ void visit_cell(KernelList<Kernels...> kernels, const CellView& cell, const Prop
 
 }  // namespace detail
 
-/// Shells: every cell of each ShellProperty's group, in group order; Quad4 → MITC4, Tri3 → Tri3.
+/// Shells: every cell of each ShellProperty's group, in group order; Quad4 → MITC4, Tri3 → Tri3,
+/// or, for a membrane-only section (ShellSection::membrane_only), the membrane facets.
 struct ShellBlock {
-  using Kernels = KernelList<ShellMitc4, ShellTri3>;
+  using BendingKernels = KernelList<ShellMitc4, ShellTri3>;
+  using MembraneKernels = KernelList<MembraneQuad4, MembraneTri3>;
+  using Kernels = KernelList<ShellMitc4, ShellTri3, MembraneQuad4, MembraneTri3>;
   template <class Visit>
   static void for_each(const Model& model, Visit&& visit) {
     for (const auto& shell : model.shells) {
       const auto properties = [&]() -> const ShellSection& { return shell.section; };
-      for (int c : model.mesh.groups()[shell.group].cells)
-        detail::visit_cell(Kernels{}, model.mesh.cell(c), properties, visit, "shell",
-                           shell.group_name);
+      for (int c : model.mesh.groups()[shell.group].cells) {
+        if (shell.section.membrane_only)
+          detail::visit_cell(MembraneKernels{}, model.mesh.cell(c), properties, visit, "membrane",
+                             shell.group_name);
+        else
+          detail::visit_cell(BendingKernels{}, model.mesh.cell(c), properties, visit, "shell",
+                             shell.group_name);
+      }
     }
   }
 };

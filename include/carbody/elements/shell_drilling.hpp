@@ -110,6 +110,24 @@ struct FacetGeometry {
   std::array<double, N> z{};  ///< distance of node i from the facet plane along n [m] (warp)
 };
 
+/// Natural coordinates (ξᵢ, ηᵢ) of a quad facet's corners, counter-clockwise about n.
+inline constexpr std::array<double, 4> kQuadCornerXi = {-1.0, 1.0, 1.0, -1.0};
+inline constexpr std::array<double, 4> kQuadCornerEta = {-1.0, -1.0, 1.0, 1.0};
+
+/// Bilinear corner functions Nᵢ = ¼(1 + ξᵢξ)(1 + ηᵢη) of a quad facet at (ξ, η), their natural
+/// derivatives, and the Jacobian J = [[x,ξ, y,ξ], [x,η, y,η]] of the projected facet there.
+struct BilinearPoint {
+  NodalVector<4> shape, dshape_dxi, dshape_deta;
+  Eigen::Matrix2d jacobian;
+};
+
+/// Linear area coordinates Lᵢ of a triangle facet: constant gradients ∂Lᵢ/∂x = bᵢ/2A,
+/// ∂Lᵢ/∂y = cᵢ/2A with bᵢ = y_j − y_k, cᵢ = x_k − x_j (i, j, k cyclic), and the area A [m²].
+struct TriangleGradients {
+  NodalVector<3> dshape_dx, dshape_dy;
+  double area = 0.0;
+};
+
 /// Quad facet on the mean plane: n ∥ (x3 − x1) × (x4 − x2), e1 along the bisector
 /// d1/|d1| − d2/|d2| of the diagonals (frame independent of rigid motions of the nodes).
 /// The nodes lie at ±z off the plane (z1 = z3 = −z2 = −z4). Throws InputError if degenerate.
@@ -117,6 +135,12 @@ FacetGeometry<4> quad_facet(const std::array<Vec3, 4>& xyz);
 
 /// Triangle facet: n ∥ (x2 − x1) × (x3 − x1), e1 along x2 − x1. Throws InputError if degenerate.
 FacetGeometry<3> triangle_facet(const std::array<Vec3, 3>& xyz);
+
+/// The bilinear corner functions of a quad facet at (ξ, η) (BilinearPoint).
+BilinearPoint bilinear_point(double xi, double eta, const FacetGeometry<4>& geometry);
+
+/// The area-coordinate gradients of a triangle facet (TriangleGradients).
+TriangleGradients triangle_gradients(const FacetGeometry<3>& geometry);
 
 /// K += weight · Bᵀ D B: the one integration kernel used for stiffness and mass.
 template <class Target, class BMatrix, class DMatrix>

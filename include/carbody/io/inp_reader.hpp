@@ -8,12 +8,14 @@
 /// Keywords and their mapping (units converted to SI with DeckOptions::units):
 ///  - *NODE (NSET=), *ELEMENT (TYPE=, ELSET=), *NSET / *ELSET (GENERATE, nested set names).
 ///    Element types: S3 → Tri3, S4 / S4R → Quad4 (carbody's DKT/MITC4 shells; CalculiX expands
-///    shells to C3D6/C3D8I/C3D8R solids), B31 / B31R → 2-node beam, T3D2 → rod without torsion
+///    shells to C3D6/C3D8I/C3D8R solids), M3D3 → Tri3, M3D4 / M3D4R → Quad4 membranes
+///    (elements/shell_membrane.hpp), B31 / B31R → 2-node beam, T3D2 → rod without torsion
 ///    (elements/rod.hpp, with *SOLID SECTION: the area, blank = 1), MASS, ROTARYI, SPRINGA,
 ///    SPRING1, SPRING2, DCOUP3D. Other types are an InputError.
 ///  - *MATERIAL + *ELASTIC (TYPE=ISO) + *DENSITY.
 ///  - *SHELL SECTION (ELSET, MATERIAL, OFFSET in thicknesses): one mesh group per section, named
-///    after its ELSET. *BEAM SECTION (SECTION = RECT a b, CIRC r [CalculiX: two principal
+///    after its ELSET. *MEMBRANE SECTION (ELSET, MATERIAL; the thickness): the same, with
+///    ShellSection::membrane_only; OFFSET on it is an InputError. *BEAM SECTION (SECTION = RECT a b, CIRC r [CalculiX: two principal
 ///    diameters], PIPE r t, BOX a b t1..t4, I l h b1 b2 t1 t2 t3; OFFSET1/2) and *BEAM GENERAL
 ///    SECTION (SECTION = GENERAL: A, I11, I12, I22, J, then E, G with DENSITY=; PIPE, BOX as
 ///    above): the direction n1 on the next line (default (0, 0, −1)) becomes the beam's local y

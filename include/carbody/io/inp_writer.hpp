@@ -8,7 +8,10 @@
 ///  - nodes → *NODE with their ids (NSET=NALL); shell cells → S4 (Quad4) / S3 (Tri3), beam cells →
 ///    B31, numbered 1..n_cells in mesh order; one ELSET and one *SHELL SECTION / *BEAM SECTION per
 ///    property (per orientation for beams); *MATERIAL + *ELASTIC + *DENSITY per distinct material.
-///  - shell section: thickness, OFFSET = −offset/thickness: exact. (A Model shell has one thickness
+///  - shell section: thickness, OFFSET = −offset/thickness: exact. A membrane-only section
+///    (ShellSection::membrane_only) → M3D4 / M3D3 cells with a *MEMBRANE SECTION (elset MB_…),
+///    read back as the same membranes (CalculiX's own M3D4 is expanded to a brick layer, so its
+///    frequencies differ slightly from carbody's). (A Model shell has one thickness
 ///    and no nonstructural mass: the coach generator already folds a region's bending thickness and
 ///    smeared mass into an equivalent plate t, E_eq, ρ_eq, generators/coach_generator.hpp, which
 ///    the deck carries unchanged.)

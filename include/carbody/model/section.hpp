@@ -21,6 +21,10 @@ struct ShellSection {
   IsotropicMaterial material;  ///< E [Pa], ν [-], ρ [kg/m³]
   double thickness = 0.0;      ///< h [m], > 0
   double offset = 0.0;         ///< mid-surface offset e along the element normal [m]
+  /// In-plane action only (Nastran PSHELL with MID1 and no MID2, CalculiX *MEMBRANE SECTION):
+  /// membrane stiffness and translational mass, no bending, transverse shear or drilling
+  /// stiffness, no offset (elements/shell_membrane.hpp).
+  bool membrane_only = false;
 };
 
 /// Prismatic beam section in the beam's local frame (elements/beam3d.hpp defines the frame).

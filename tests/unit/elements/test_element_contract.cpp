@@ -87,6 +87,39 @@ struct ContractCase<ShellTri3> {
   static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
 };
 
+ShellSection membrane_section() {
+  ShellSection s = shell_section(0.0);
+  s.membrane_only = true;
+  return s;
+}
+
+template <>
+struct ContractCase<MembraneQuad4> {
+  static std::vector<Sample<MembraneQuad4>> samples() {
+    const std::array<Vec3, 4> local{
+        {Vec3(0, 0, 0), Vec3(0.5, 0.05, 0), Vec3(0.55, 0.42, 0), Vec3(-0.04, 0.38, 0)}};
+    double twice_area = 0.0;
+    for (int i = 0; i < 4; ++i)
+      twice_area += local[i].x() * local[(i + 1) % 4].y() - local[(i + 1) % 4].x() * local[i].y();
+    const double mass = kSteel.rho * 0.004 * 0.5 * std::abs(twice_area);
+    // In-plane stiffness only: 8 in-plane DOFs − 3 rigid = rank 5, so 24 − 5 zero-energy modes.
+    return {{"membrane quad", placed(local), membrane_section(), 19, true, mass}};
+  }
+  static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
+};
+
+template <>
+struct ContractCase<MembraneTri3> {
+  static std::vector<Sample<MembraneTri3>> samples() {
+    const std::array<Vec3, 3> local{{Vec3(0, 0, 0), Vec3(0.6, 0.1, 0), Vec3(0.2, 0.45, 0)}};
+    const double area = 0.5 * (local[1] - local[0]).cross(local[2] - local[0]).norm();
+    // The constant-strain triangle: rank 3, so 18 − 3 zero-energy modes.
+    return {{"membrane triangle", placed(local), membrane_section(), 15, true,
+             kSteel.rho * 0.004 * area}};
+  }
+  static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
+};
+
 template <>
 struct ContractCase<Beam3d> {
   static std::vector<Sample<Beam3d>> samples() {
