@@ -208,13 +208,14 @@ void read_shells(const Reader& reader, const YAML::Node& root,
                  const std::map<std::string, Material>& materials, Model& model) {
   for (const auto& entry : root["shells"]) {
     const std::string what = "shells entry at " + reader.where(entry);
-    reader.check_keys(entry, what, {"group", "material", "thickness", "offset"});
+    reader.check_keys(entry, what, {"group", "material", "thickness", "offset", "membrane"});
     ShellProperty shell;
     shell.group = group_index(model, reader, reader.required(entry, "group", what), what);
     shell.group_name = model.mesh.groups()[shell.group].name;
     shell.section.material = material_of(materials, reader, entry, what, shell.material_name);
     shell.section.thickness = reader.required_number(entry, "thickness", what);
     shell.section.offset = reader.number(entry, "offset", what, 0.0);
+    shell.section.membrane_only = reader.flag(entry, "membrane", what, false);
     model.shells.push_back(shell);
   }
 }

@@ -18,6 +18,7 @@
 #include <carbody/io/bdf_reader.hpp>
 #include <carbody/io/inp_reader.hpp>
 #include <carbody/io/inp_writer.hpp>
+#include <carbody/io/model_file.hpp>
 #include <carbody/pipeline/solve_pipeline.hpp>
 #include <cmath>
 #include <fstream>
@@ -132,4 +133,26 @@ TEST(Membranes, OffsetsAndBendingOnlyShellsAreInputErrors) {
                       true);
   EXPECT_NE(error.find("OFFSET on a *MEMBRANE SECTION is not supported"), std::string::npos)
       << error;
+}
+
+TEST(Membranes, TheYamlModelFileTakesMembraneTrueOnAShellEntry) {
+  const std::string dir = fresh_directory("membrane_yaml");
+  MshFile msh;
+  msh.nodes = {{1, Eigen::Vector3d(0, 0, 0)},
+               {2, Eigen::Vector3d(0.5, 0, 0)},
+               {3, Eigen::Vector3d(0.5, 0.5, 0)},
+               {4, Eigen::Vector3d(0, 0.5, 0)}};
+  msh.elements = {{3, 1, {1, 2, 3, 4}}};
+  msh.physical_names = {{2, 1, "panel"}};
+  msh.write(dir + "/panel.msh");
+  write_text(dir + "/panel.yaml",
+             "mesh: panel.msh\nmaterials:\n  alu: {E: 7.0e10, nu: 0.3, rho: 0}\n"
+             "shells:\n  - {group: panel, material: alu, thickness: 0.002, membrane: true}\n"
+             "point_masses:\n  - {name: A, node: 3, mass: 2}\n  - {name: B, node: 4, mass: 2}\n"
+             "boundary:\n  - {nodes: [{node: 1}, {node: 2}], fix: [ux, uy, uz]}\n"
+             "  - {nodes: [{node: 3}, {node: 4}], fix: [uy, uz]}\nanalysis: {modes: 2}\n");
+  const Model model = read_model_file(dir + "/panel.yaml");
+  ASSERT_EQ(model.shells.size(), 1u);
+  EXPECT_TRUE(model.shells[0].section.membrane_only);
+  expect_panel_frequencies(solve_hz(model, 2));
 }

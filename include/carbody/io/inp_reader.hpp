@@ -15,13 +15,14 @@
 ///  - *MATERIAL + *ELASTIC (TYPE=ISO) + *DENSITY.
 ///  - *SHELL SECTION (ELSET, MATERIAL, OFFSET in thicknesses): one mesh group per section, named
 ///    after its ELSET. *MEMBRANE SECTION (ELSET, MATERIAL; the thickness): the same, with
-///    ShellSection::membrane_only; OFFSET on it is an InputError. *BEAM SECTION (SECTION = RECT a b, CIRC r [CalculiX: two principal
-///    diameters], PIPE r t, BOX a b t1..t4, I l h b1 b2 t1 t2 t3; OFFSET1/2) and *BEAM GENERAL
-///    SECTION (SECTION = GENERAL: A, I11, I12, I22, J, then E, G with DENSITY=; PIPE, BOX as
-///    above): the direction n1 on the next line (default (0, 0, −1)) becomes the beam's local y
-///    (orientation v), n2 = t × n1 its z; I11 → Iy, I22 → Iz. B31 is a Timoshenko beam: shear areas
-///    with Cowper's factors (RECT 10(1+ν)/(12+11ν), CIRC 6(1+ν)/(7+6ν), PIPE 2(1+ν)/(4+3ν)), the
-///    walls parallel to the shear for BOX and I; GENERAL sections are shear-rigid.
+///    ShellSection::membrane_only; OFFSET on it is an InputError. *BEAM SECTION (SECTION = RECT a
+///    b, CIRC r [CalculiX: two principal diameters], PIPE r t, BOX a b t1..t4, I l h b1 b2 t1 t2
+///    t3; OFFSET1/2) and *BEAM GENERAL SECTION (SECTION = GENERAL: A, I11, I12, I22, J, then E, G
+///    with DENSITY=; PIPE, BOX as above): the direction n1 on the next line (default (0, 0, −1))
+///    becomes the beam's local y (orientation v), n2 = t × n1 its z; I11 → Iy, I22 → Iz. B31 is a
+///    Timoshenko beam: shear areas with Cowper's factors (RECT 10(1+ν)/(12+11ν), CIRC
+///    6(1+ν)/(7+6ν), PIPE 2(1+ν)/(4+3ν)), the walls parallel to the shear for BOX and I; GENERAL
+///    sections are shear-rigid.
 ///  - *MASS, *ROTARY INERTIA (tensor entries I11 I22 I33 I12 I13 I23), *SPRING (SPRINGA axial,
 ///    SPRING1 to ground, SPRING2 between two nodes in the same DOF).
 ///  - *BOUNDARY (node or set, first, last DOF, or ENCASTRE / PINNED / X|Y|ZSYMM / X|Y|ZASYMM) in
