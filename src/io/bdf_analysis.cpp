@@ -3,6 +3,7 @@
 /// modal request.
 #include <carbody/core/error.hpp>
 #include <carbody/core/limits.hpp>
+#include <set>
 
 #include "bdf_builder.hpp"
 
@@ -97,6 +98,7 @@ void BdfBuilder::read_method() {
   std::optional<double> v1, v2;
   std::optional<long> nd;
   std::string norm;
+  bool top_binds = true;  // false: the tridiagonal EIGR methods with ND (below)
   if (method->name == "EIGRL") {
     v1 = method->optional_real(1, "V1");
     v2 = method->optional_real(2, "V2");
@@ -107,6 +109,19 @@ void BdfBuilder::read_method() {
     v2 = method->optional_real(3, "F2");
     nd = method->optional_integer(5, "ND");
     norm = method->text(8);
+    // The tridiagonal methods find every root and ND vectors: with ND given, the ND lowest, F2
+    // not binding (MSC's EIGR: "ND: desired number of eigenvectors"; pyNastran pt145, GIV with
+    // F2 = 0.1 Hz and ND = 6: MSC's six lowest roots are all above F2). F1 is kept as the lower
+    // end (every deck at hand has F1 = 0).
+    static const std::set<std::string> kTridiagonal = {"GIV",  "MGIV", "HOU",
+                                                       "MHOU", "AHOU", "AGIV"};
+    if (nd && *nd > 0 && v2 && kTridiagonal.count(to_upper(method->text(1)))) {
+      m_notes.push_back(method->where() + ": METHOD = " + method->text(1) +
+                        " with ND: the ND lowest roots (the tridiagonal methods give ND vectors "
+                        "whatever F2; F2 = " +
+                        method->text(3) + " Hz not used)");
+      top_binds = false;
+    }
   }
   // The MSC Quick Reference Guide, EIGRL remark on V1, V2, ND (core/modal_request.hpp): ND
   // alone = the ND lowest, V1/V2 = every root in the range, both = the ND lowest in it; V1
@@ -121,7 +136,7 @@ void BdfBuilder::read_method() {
                       method->text(eigrl ? 1 : 2) +
                       " Hz <= 0: the range starts at -infinity (rigid modes included)");
   }
-  if (v2) {
+  if (v2 && top_binds) {
     CARBODY_REQUIRE(*v2 > 0.0, method->where() << ": " << (eigrl ? "V2" : "F2") << " = " << *v2
                                                << " Hz must be > 0");
     CARBODY_REQUIRE(!request.f_low_hz || *request.f_low_hz < *v2,

@@ -153,6 +153,27 @@ void solve_condensed(const Model& model, const DofMap& dofs, const AssembledSyst
   outcome.modal.modes = pencil.expand(outcome.modal.modes);
 }
 
+/// The request with a mode count above the model's number of finite eigenvalues capped at that
+/// number. The n_floor massless equations got a small mass only so that M is positive definite
+/// (assembly/assembler.hpp); with their true zero mass M has rank n − n_floor (exactly so for a
+/// lumped M) and the pencil n − n_floor finite eigenvalues, the rest infinite. Nastran reports
+/// only the finite ones (pyNastran HA144D: EIGR MGIV ND = 24 on 30 equations with 9 massless
+/// rotations, 21 roots); the floor's own modes (10³ … 10⁵ × the highest finite one there) are
+/// artefacts of the floor, and asking for them would put them into the certified set.
+ModalRequest finite_roots(const ModalRequest& request, int n_equations, int n_floor,
+                          std::vector<std::string>& warnings) {
+  const int finite = n_equations - n_floor;
+  if (n_floor == 0 || finite <= 0 || !request.n_modes || *request.n_modes <= finite) return request;
+  ModalRequest capped = request;
+  capped.n_modes = finite;
+  warnings.push_back(std::to_string(*request.n_modes) + " modes asked (" + request.source.where +
+                     "), but the model has only " + std::to_string(finite) +
+                     " finite eigenvalues (" + std::to_string(n_equations) + " equations, " +
+                     std::to_string(n_floor) + " of them massless): the " + std::to_string(finite) +
+                     " are computed");
+  return capped;
+}
+
 /// Assembly, eigensolve and post-processing on one process.
 void solve_serial(const Model& model, const DofMap& dofs, bool verbose, Stopwatch& clock,
                   SolveOutcome& outcome) {
@@ -173,10 +194,18 @@ void solve_serial(const Model& model, const DofMap& dofs, bool verbose, Stopwatc
   ModalOptions options;
   options.shift_fraction = model.analysis.shift_fraction;
   options.verbose = verbose;
+  const std::size_t warnings_before = outcome.warnings.size();
   if (model.analysis.static_reduction.active()) {
     solve_condensed(model, dofs, system, options, clock, outcome);
   } else {
-    outcome.modal = solve_modal(system.K, system.M, model.analysis.request, options);
+    outcome.modal = solve_modal(system.K, system.M,
+                                finite_roots(model.analysis.request, dofs.n_equations(),
+                                             system.n_mass_floor_dofs, outcome.warnings),
+                                options);
+  }
+  if (verbose) {
+    for (std::size_t k = warnings_before; k < outcome.warnings.size(); ++k)
+      std::cerr << "carbody: warning: " << outcome.warnings[k] << "\n";
   }
   add_solver_timings(outcome);
   clock.lap();
@@ -212,7 +241,15 @@ void solve_distributed(const Model& model, const DofMap& dofs, bool verbose,
   // One shift: SLEPc's spectrum slicing (ModalOptions::allow_slicing) certifies its bands, but its
   // pairs miss the shift-invert residual limit (docs/distributed.md, Limitations).
   options.allow_slicing = false;
-  outcome.modal = solve_modal_distributed(system.pencil, model.analysis.request, options);
+  const std::size_t warnings_before = outcome.warnings.size();
+  outcome.modal = solve_modal_distributed(system.pencil,
+                                          finite_roots(model.analysis.request, dofs.n_equations(),
+                                                       system.n_mass_floor_dofs, outcome.warnings),
+                                          options);
+  if (log) {
+    for (std::size_t k = warnings_before; k < outcome.warnings.size(); ++k)
+      std::cerr << "carbody: warning: " << outcome.warnings[k] << "\n";
+  }
   add_solver_timings(outcome);
   clock.lap();
   post_process(model, dofs, DistributedOperator(system.pencil.K, partition.original_equation),

@@ -1117,25 +1117,40 @@ std::vector<double> stick_cantilever_omega2(double EA, double EI, double h,
 //   of it, with two modes below 30 Hz, ended as "rigid_mode_mismatch");
 // - EIGRL V2 and ND = 24 (shift at −2.5 Hz): only half the space was refined after the dense
 //   solve, and modes 13–16 failed the shift-invert check (9e-8 against 1e-8, exit 3).
-TEST(BdfReader, StickModelWithMasslessRotationsIsSolvedDenselyAndChecked) {
+namespace {
+
+/// The stick cantilever below (8 CBARs in the x–y plane, a CONM2 at each free grid, lumped mass:
+/// 24 equations, the 8 rotations massless) with the eigenvalue card `method`, and its exact ω².
+std::string stick_deck(const std::string& method) {
+  std::string deck = "SOL 103\nCEND\nSPC = 1\nMETHOD = 1\nBEGIN BULK\n" + method;
+  deck += "GRDSET,,,,,,,345\n";  // the x-y plane: ux, uy, rz per grid
+  for (int i = 0; i <= 8; ++i)
+    deck += "GRID," + std::to_string(i + 1) + ",," + std::to_string(2.5 * i) + ",0.,0.\n";
+  for (int i = 1; i <= 8; ++i) {
+    deck += "CBAR," + std::to_string(i) + ",10," + std::to_string(i) + "," + std::to_string(i + 1) +
+            ",0.,1.,0.\n";
+    deck += "CONM2," + std::to_string(i + 1) + "," + std::to_string(i + 1) + ",," +
+            (i < 8 ? "1500." : "600.") + "\n";
+  }
+  deck += "PBAR,10,10,2.,.17,.15,.5\nMAT1,10,1.44+9,,.33\nPARAM,WTMASS,.031081\n";
+  deck += "SPC1,1,126,1\n";
+  return deck;
+}
+
+std::vector<double> stick_omega2() {
   const double wtmass = 0.031081, E = 1.44e9, A = 2.0, I = 0.17, h = 2.5;
   std::vector<double> mass(8, 1500.0 * wtmass);
   mass.back() = 600.0 * wtmass;
-  const std::vector<double> expected = stick_cantilever_omega2(E * A, E * I, h, mass);
+  return stick_cantilever_omega2(E * A, E * I, h, mass);
+}
+
+}  // namespace
+
+TEST(BdfReader, StickModelWithMasslessRotationsIsSolvedDenselyAndChecked) {
+  const std::vector<double> expected = stick_omega2();
   for (const std::string eigrl : {"EIGRL,1,,30000.\n", "EIGRL,1,,30000.,24\n"}) {
-    std::string deck = "SOL 103\nCEND\nSPC = 1\nMETHOD = 1\nBEGIN BULK\n" + eigrl;
-    deck += "GRDSET,,,,,,,345\n";  // the x-y plane: ux, uy, rz per grid
-    for (int i = 0; i <= 8; ++i)
-      deck += "GRID," + std::to_string(i + 1) + ",," + std::to_string(h * i) + ",0.,0.\n";
-    for (int i = 1; i <= 8; ++i) {
-      deck += "CBAR," + std::to_string(i) + ",10," + std::to_string(i) + "," +
-              std::to_string(i + 1) + ",0.,1.,0.\n";
-      deck += "CONM2," + std::to_string(i + 1) + "," + std::to_string(i + 1) + ",," +
-              (i < 8 ? "1500." : "600.") + "\n";
-    }
-    deck += "PBAR,10,10,2.,.17,.15,.5\nMAT1,10,1.44+9,,.33\nPARAM,WTMASS,.031081\n";
-    deck += "SPC1,1,126,1\n";
-    const SolveOutcome outcome = solve_model(read_deck("stick_massless_rotations", deck), false);
+    const SolveOutcome outcome =
+        solve_model(read_deck("stick_massless_rotations", stick_deck(eigrl)), false);
     ASSERT_EQ(outcome.status, SolveStatus::Ok) << eigrl << outcome.message;
     ASSERT_EQ(outcome.modal.n_modes(), 16) << eigrl;
     EXPECT_EQ(outcome.rigid.expected, 0) << eigrl;  // clamped: no rigid mode, no mechanism
@@ -1143,6 +1158,42 @@ TEST(BdfReader, StickModelWithMasslessRotationsIsSolvedDenselyAndChecked) {
     // 1e-6: the rotations' mass floor (1e-6 per DOF, against 46.6 per mass) lowers ω² by ~1e-7.
     for (int i = 0; i < 16; ++i)
       EXPECT_NEAR(outcome.modal.omega2(i) / expected[i], 1.0, 1e-6) << eigrl << "mode " << i + 1;
+  }
+}
+
+// The tridiagonal EIGR methods (GIV, MGIV, HOU, MHOU) with ND: the ND lowest roots, F2 not
+// binding (pyNastran pt145: MSC's GIV with F2 = 0.1 Hz and ND = 6 gives the six lowest, all
+// above F2; the reader took "the 6 lowest below 0.1 Hz" and found none); and a mode count above
+// the model's finite eigenvalues (24 equations, 8 massless rotations: 16) gives those 16 with a
+// warning instead of the mass floor's modes (HA144D: MGIV ND = 24 on 21 finite roots; the floor's
+// modes then failed the shift-invert check, exit 3). INV keeps the range: no root below 0.1 Hz.
+TEST(BdfReader, TridiagonalEigrWithNdGivesTheNdLowestFiniteRoots) {
+  const std::vector<double> expected = stick_omega2();
+  {
+    const SolveOutcome outcome =
+        solve_model(read_deck("stick_giv", stick_deck("EIGR,1,GIV,0.,.1,,5\n")), false);
+    ASSERT_EQ(outcome.status, SolveStatus::Ok) << outcome.message;
+    ASSERT_EQ(outcome.modal.n_modes(), 5);
+    for (int i = 0; i < 5; ++i)
+      EXPECT_NEAR(outcome.modal.omega2(i) / expected[i], 1.0, 1e-6) << "mode " << i + 1;
+  }
+  {
+    const SolveOutcome outcome =
+        solve_model(read_deck("stick_mgiv", stick_deck("EIGR,1,MGIV,0.,30000.,,30\n")), false);
+    ASSERT_EQ(outcome.status, SolveStatus::Ok) << outcome.message;
+    ASSERT_EQ(outcome.modal.n_modes(), 16);
+    for (int i = 0; i < 16; ++i)
+      EXPECT_NEAR(outcome.modal.omega2(i) / expected[i], 1.0, 1e-6) << "mode " << i + 1;
+    bool warned = false;
+    for (const std::string& w : outcome.warnings)
+      warned = warned || w.find("only 16 finite eigenvalues (24 equations, 8 of them massless)") !=
+                             std::string::npos;
+    EXPECT_TRUE(warned);
+  }
+  {
+    const SolveOutcome outcome =
+        solve_model(read_deck("stick_inv", stick_deck("EIGR,1,INV,0.,.1,,5\n")), false);
+    EXPECT_EQ(outcome.modal.n_modes(), 0) << outcome.message;
   }
 }
 

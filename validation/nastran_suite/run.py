@@ -26,7 +26,9 @@ solved (exit 0), rejected (exit 2: bad or unsupported input, message naming file
 status (exit 3: a numerical outcome with a status), crashed (any other exit or a signal) or hung
 (the timeout). For solved decks the elastic modes are compared in order, mode by mode: the
 reference's first `rigid_modes` entries and carbody's modes below 1e-3 of the first elastic
-reference frequency are left out. Prints the counts and two Markdown tables (outcomes; modes).
+reference frequency are left out; a case with `vectors` N compares the first N (the published
+table lists every root of a tridiagonal EIGR method, the deck asks for N eigenvectors). Prints the
+counts and two Markdown tables (outcomes; modes).
 
 The manifest's `expect` says what the deck is known to give: solved (every mode within
 `tolerance`), shell_listed (the fundamental within `tolerance`, the higher modes listed),
@@ -197,6 +199,8 @@ def main():
             outcome, code, message, summary = run_case(args.carbody, deck, out, args.timeout)
             computed = summary["frequencies_hz"] if summary else None
             ref, got = elastic(case["reference_hz"], case["rigid_modes"], computed)
+            if "vectors" in case:  # the table lists every root; the deck asks for the lowest N
+                ref = ref[:case["vectors"]]
             tolerance = case["tolerance"]
             worst = None
             for i, r in enumerate(ref):

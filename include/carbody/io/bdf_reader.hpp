@@ -40,7 +40,9 @@
 ///  - SPC, SPC1 (THRU), SPCADD, GRID PS → Support; components in a skew CD frame become an exact
 ///    SkewSupport in that frame (deck_common.hpp, add_framed_constraints).
 ///  - EIGRL (V1, V2, ND, NORM) and EIGR (F1, F2, ND) selected by METHOD → the modal request
-///    (core/modal_request.hpp; Nastran's table of V1/V2/ND, docs/model-format.md); PARAM
+///    (core/modal_request.hpp; Nastran's table of V1/V2/ND, docs/model-format.md; ND of the
+///    tridiagonal EIGR methods GIV, MGIV, HOU, MHOU, AGIV, AHOU = the ND lowest, F2 not binding,
+///    as those methods find every root and ND vectors); PARAM
 ///    WTMASS, COUPMASS (> 0 consistent, else lumped), AUTOSPC (carbody always removes DOFs with
 ///    neither stiffness nor mass).
 ///  - Lumped mass (Nastran's default, no COUPMASS > 0): MassScheme::LumpedTranslational
