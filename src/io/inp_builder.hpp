@@ -21,7 +21,7 @@ namespace carbody::inp_detail {
 struct ElementData {
   std::string type;
   std::vector<int> nodes;
-  int cell = -1;  ///< mesh cell for shells and beams
+  std::vector<int> cells;  ///< mesh cells for shells and beams (four for a quadratic shell)
   std::string where;
   bool has_section = false;
 };
@@ -78,6 +78,7 @@ class InpBuilder {
   void read_sections();
   static std::string unique_name(const std::string& base, std::set<std::string>& used);
   double offset_value(const std::string& text, const Block& block) const;
+  void split_quadratic_shell(long id, ElementData& element);
   void read_membrane_section(const Block& block, std::set<std::string>& used_names);
   void read_truss_section(const Block& block, std::set<std::string>& used_names);
   void read_beam_section(const Block& block, std::set<std::string>& used_names);

@@ -1,6 +1,7 @@
 /// The Abaqus/CalculiX reader's mesh (InpBuilder, inp_builder.hpp): *NODE, *ELEMENT, *NSET and
 /// *ELSET (with GENERATE and nested sets), and the nodal frames of *TRANSFORM.
 #include <algorithm>
+#include <array>
 #include <carbody/core/error.hpp>
 #include <cmath>
 
@@ -37,15 +38,26 @@ void InpBuilder::read_nodes_and_elements() {
 void InpBuilder::read_elements(const Block& block) {
   const std::string type = to_upper(block.required("TYPE"));
   static const std::map<std::string, int> node_counts = {
-      {"S3", 3},      {"S4", 4},      {"S4R", 4},     {"M3D3", 3},    {"M3D4", 4},
-      {"M3D4R", 4},   {"B31", 2},     {"B31R", 2},    {"T3D2", 2},    {"MASS", 1},
-      {"ROTARYI", 1}, {"SPRINGA", 2}, {"SPRING1", 1}, {"SPRING2", 2}, {"DCOUP3D", 1}};
+      {"S3", 3},      {"S4", 4},      {"S4R", 4},     {"S6", 6},     {"STRI65", 6},
+      {"S8", 8},      {"S8R", 8},     {"M3D3", 3},    {"M3D4", 4},   {"M3D4R", 4},
+      {"B31", 2},     {"B31R", 2},    {"T3D2", 2},    {"MASS", 1},   {"ROTARYI", 1},
+      {"SPRINGA", 2}, {"SPRING1", 1}, {"SPRING2", 2}, {"DCOUP3D", 1}};
   const auto count = node_counts.find(type);
   CARBODY_REQUIRE(
       count != node_counts.end(),
       block.where() << ": element type " << type
-                    << " is not supported (S3, S4, S4R, M3D3, M3D4, M3D4R, B31, B31R, T3D2, MASS, "
-                       "ROTARYI, SPRINGA, SPRING1, SPRING2, DCOUP3D)");
+                    << " is not supported (S3, S4, S4R, S6, STRI65, S8, S8R, M3D3, M3D4, M3D4R, "
+                       "B31, B31R, T3D2, MASS, ROTARYI, SPRINGA, SPRING1, SPRING2, DCOUP3D)");
+  const bool quadratic_quad = type == "S8" || type == "S8R";
+  const bool quadratic_triangle = type == "S6" || type == "STRI65";
+  if (quadratic_quad || quadratic_triangle)
+    m_notes.push_back(block.where() + ": " + type +
+                      " is not a quadratic shell in carbody: each element is split at its "
+                      "mid-side nodes into four of carbody's " +
+                      (quadratic_quad ? "quads (with an added centre node, ids above the "
+                                        "deck's)"
+                                      : "triangles") +
+                      ", the facet mesh twice as fine (inp_reader.hpp)");
   if (type == "S4R")
     m_notes.push_back(block.where() + ": S4R is modelled with carbody's full-integration MITC4");
   if (type == "M3D4R")
@@ -75,11 +87,40 @@ void InpBuilder::read_elements(const Block& block) {
     if (triangle || quad || type == "B31" || type == "B31R" || type == "T3D2") {
       const CellType cell_type =
           triangle ? CellType::Tri3 : (quad ? CellType::Quad4 : CellType::Line2);
-      element.cell = m_model.mesh.add_cell(cell_type, element.nodes, id);
+      element.cells.push_back(m_model.mesh.add_cell(cell_type, element.nodes, id));
+    } else if (quadratic_quad || quadratic_triangle) {
+      split_quadratic_shell(id, element);
     }
     m_elements[id] = element;
     m_element_order.push_back(id);
     if (!elset.empty()) m_elsets[elset].push_back(id);
+  }
+}
+
+/// The four linear facets of a quadratic shell through its mid-side nodes (ids: the element's).
+/// S8/S8R (corners 0–3 counter-clockwise, mid-sides 4 = 0–1, 5 = 1–2, 6 = 2–3, 7 = 3–0): a centre
+/// node at the serendipity centre x_c = −¼ Σ corners + ½ Σ mid-sides (appended to the element's
+/// nodes, so that element sets reach it) and the quads (0, 4, c, 7), (4, 1, 5, c), (c, 5, 2, 6),
+/// (7, c, 6, 3); S6/STRI65 (mid-sides 3 = 0–1, 4 = 1–2, 5 = 2–0): the triangles (0, 3, 5),
+/// (3, 1, 4), (5, 4, 2), (3, 4, 5). Each keeps the element's orientation.
+void InpBuilder::split_quadratic_shell(long id, ElementData& element) {
+  const std::vector<int>& n = element.nodes;
+  Mesh& mesh = m_model.mesh;
+  if (n.size() == 8) {
+    Vec3 centre = Vec3::Zero();
+    for (int k = 0; k < 4; ++k)
+      centre += -0.25 * mesh.coordinates(n[k]) + 0.5 * mesh.coordinates(n[k + 4]);
+    const int c = mesh.add_node(mesh.max_node_id() + 1, centre);
+    const std::vector<std::array<int, 4>> quads = {
+        {n[0], n[4], c, n[7]}, {n[4], n[1], n[5], c}, {c, n[5], n[2], n[6]}, {n[7], c, n[6], n[3]}};
+    for (const auto& q : quads)
+      element.cells.push_back(mesh.add_cell(CellType::Quad4, {q[0], q[1], q[2], q[3]}, id));
+    element.nodes.push_back(c);
+  } else {
+    const std::vector<std::array<int, 3>> triangles = {
+        {n[0], n[3], n[5]}, {n[3], n[1], n[4]}, {n[5], n[4], n[2]}, {n[3], n[4], n[5]}};
+    for (const auto& t : triangles)
+      element.cells.push_back(mesh.add_cell(CellType::Tri3, {t[0], t[1], t[2]}, id));
   }
 }
 

@@ -135,7 +135,8 @@ void InpBuilder::read_sections() {
                                                    << ": COMPOSITE shells are not supported");
       CARBODY_REQUIRE(!block.has("NODALTHICKNESS"), block.where()
                                                         << ": NODAL THICKNESS is not supported");
-      const std::vector<long> ids = section_elements(block, {"S3", "S4", "S4R"});
+      const std::vector<long> ids =
+          section_elements(block, {"S3", "S4", "S4R", "S6", "STRI65", "S8", "S8R"});
       CARBODY_REQUIRE(!block.data.empty(), block.where() << ": the thickness line is missing");
       ShellSection section;
       section.material = material(block.required("MATERIAL"), block);
@@ -144,7 +145,10 @@ void InpBuilder::read_sections() {
       section.offset =
           -offset * section.thickness;  // OFFSET = 0.5: the nodes lie on the top surface
       std::vector<int> cells;
-      for (long id : ids) cells.push_back(m_elements.at(id).cell);
+      for (long id : ids) {
+        const std::vector<int>& own = m_elements.at(id).cells;
+        cells.insert(cells.end(), own.begin(), own.end());
+      }
       add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
                       to_upper(block.required("MATERIAL")), section, cells);
     } else if (block.keyword == "MEMBRANESECTION") {
@@ -188,7 +192,10 @@ void InpBuilder::read_membrane_section(const Block& block, std::set<std::string>
   section.thickness = number(block, block.data[0], 0, "thickness") * m_units.length;
   section.membrane_only = true;
   std::vector<int> cells;
-  for (long id : ids) cells.push_back(m_elements.at(id).cell);
+  for (long id : ids) {
+    const std::vector<int>& own = m_elements.at(id).cells;
+    cells.insert(cells.end(), own.begin(), own.end());
+  }
   add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
                   to_upper(block.required("MATERIAL")), section, cells);
 }
@@ -206,7 +213,10 @@ void InpBuilder::read_truss_section(const Block& block, std::set<std::string>& u
   CARBODY_REQUIRE(area > 0.0, block.where() << ": the truss area must be > 0, got " << area);
   section.area = area * m_units.area();
   std::vector<int> cells;
-  for (long id : ids) cells.push_back(m_elements.at(id).cell);
+  for (long id : ids) {
+    const std::vector<int>& own = m_elements.at(id).cells;
+    cells.insert(cells.end(), own.begin(), own.end());
+  }
   add_rod_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
                 to_upper(block.required("MATERIAL")), section, cells);
 }
@@ -397,7 +407,7 @@ void InpBuilder::add_beam_section(const Block& block, const std::vector<long>& i
   for (long id : ids) {
     const ElementData& e = m_elements.at(id);
     BeamCell beam;
-    beam.cell = e.cell;
+    beam.cell = e.cells.front();
     const Vec3 x1 = m_model.mesh.coordinates(e.nodes[0]), x2 = m_model.mesh.coordinates(e.nodes[1]);
     CARBODY_REQUIRE(
         (x2 - x1).cross(n1).norm() > 1e-8 * (x2 - x1).norm() * n1.norm(),

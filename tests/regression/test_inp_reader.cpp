@@ -646,3 +646,92 @@ TEST(DeckCli, BadDecksExitWithCode2NamingFileLineAndCard) {
       << run.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
+
+namespace {
+
+/// A plate 1 × 1 m in the x–y plane on the 5 × 5 grid of nodes 1 + i + 5 j (x = i/4, y = j/4),
+/// clamped along x = 0, steel 10 mm, the 6 lowest modes: as `elements` (an *ELEMENT block's
+/// TYPE and data lines) with the nodes `nodes` of the grid.
+std::string plate_deck(const std::string& elements, const std::vector<int>& nodes) {
+  std::ostringstream deck;
+  deck << "*NODE\n";
+  for (int id : nodes)
+    deck << id << ", " << ((id - 1) % 5) / 4.0 << ", " << ((id - 1) / 5) / 4.0 << ", 0\n";
+  deck << elements << "*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n"
+       << "*SHELL SECTION, ELSET=PLATE, MATERIAL=STEEL\n0.01\n"
+       << "*BOUNDARY\n1, 1, 6\n6, 1, 6\n11, 1, 6\n16, 1, 6\n21, 1, 6\n"
+       << "*STEP\n*FREQUENCY\n6\n*END STEP\n";
+  return deck.str();
+}
+
+std::vector<double> plate_hz(const std::string& name, const std::string& deck) {
+  const SolveOutcome outcome = solve_model(read_deck(name, deck), false);
+  EXPECT_EQ(outcome.status, SolveStatus::Ok) << outcome.message;
+  std::vector<double> f;
+  for (int i = 0; i < outcome.modal.omega2.size(); ++i)
+    f.push_back(frequency_hz(outcome.modal.omega2(i)));
+  return f;
+}
+
+int grid(int i, int j) { return 1 + i + 5 * j; }
+
+}  // namespace
+
+// S8/S8R and S6/STRI65 (CalculiX's and Abaqus' quadratic shells) are split at their mid-side
+// nodes into four of carbody's facets: a 2 × 2 S8R plate (its centre nodes added by the reader)
+// is the 4 × 4 S4 plate on the same grid, and a plate of S6 pairs the S3 plate of their four
+// sub-triangles, to roundoff.
+TEST(InpReader, QuadraticShellsAreSplitIntoFourFacetsAtTheirMidSideNodes) {
+  std::ostringstream s4, s8r, s3, s6;
+  std::vector<int> all, without_centres;
+  for (int id = 1; id <= 25; ++id) all.push_back(id);
+  s4 << "*ELEMENT, TYPE=S4, ELSET=PLATE\n";
+  s3 << "*ELEMENT, TYPE=S3, ELSET=PLATE\n";
+  for (int j = 0, e = 1, t = 1; j < 4; ++j)
+    for (int i = 0; i < 4; ++i, ++e) {
+      s4 << e << ", " << grid(i, j) << ", " << grid(i + 1, j) << ", " << grid(i + 1, j + 1) << ", "
+         << grid(i, j + 1) << "\n";
+    }
+  s8r << "*ELEMENT, TYPE=S8R, ELSET=PLATE\n";
+  s6 << "*ELEMENT, TYPE=S6, ELSET=PLATE\n";
+  for (int J = 0, e = 1; J < 2; ++J)
+    for (int I = 0; I < 2; ++I) {
+      const int i = 2 * I, j = 2 * J;
+      s8r << e++ << ", " << grid(i, j) << ", " << grid(i + 2, j) << ", " << grid(i + 2, j + 2)
+          << ", " << grid(i, j + 2) << ", " << grid(i + 1, j) << ", " << grid(i + 2, j + 1) << ", "
+          << grid(i + 1, j + 2) << ", " << grid(i, j + 1) << "\n";
+      // Two S6 per square, split along its diagonal (i, j)–(i + 2, j + 2), and their S3.
+      const int lower[6] = {grid(i, j),     grid(i + 2, j),     grid(i + 2, j + 2),
+                            grid(i + 1, j), grid(i + 2, j + 1), grid(i + 1, j + 1)};
+      const int upper[6] = {grid(i, j),         grid(i + 2, j + 2), grid(i, j + 2),
+                            grid(i + 1, j + 1), grid(i + 1, j + 2), grid(i, j + 1)};
+      for (const int* n : {lower, upper}) {
+        s6 << 100 + e * 2 + (n == upper) << ", " << n[0] << ", " << n[1] << ", " << n[2] << ", "
+           << n[3] << ", " << n[4] << ", " << n[5] << "\n";
+        const int sub[4][3] = {
+            {n[0], n[3], n[5]}, {n[3], n[1], n[4]}, {n[5], n[4], n[2]}, {n[3], n[4], n[5]}};
+        for (const auto& tri : sub)
+          s3 << 1000 + (e * 2 + (n == upper)) * 4 + (&tri - sub) << ", " << tri[0] << ", " << tri[1]
+             << ", " << tri[2] << "\n";
+      }
+    }
+  for (int id = 1; id <= 25; ++id) {
+    const int i = (id - 1) % 5, j = (id - 1) / 5;
+    if (!(i % 2 == 1 && j % 2 == 1)) without_centres.push_back(id);
+  }
+  const std::vector<double> reference = plate_hz("plate_s4", plate_deck(s4.str(), all));
+  const Model split = read_deck("plate_s8r", plate_deck(s8r.str(), without_centres));
+  EXPECT_TRUE(has_note(split, "S8R is not a quadratic shell in carbody"));
+  EXPECT_EQ(split.mesh.n_nodes(), 25);
+  EXPECT_EQ(split.mesh.n_cells(), 16);
+  const std::vector<double> quads = plate_hz("plate_s8r", plate_deck(s8r.str(), without_centres));
+  ASSERT_EQ(reference.size(), 6u);
+  ASSERT_EQ(quads.size(), 6u);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(quads[k], reference[k], 1e-9 * reference[k]) << k;
+  const std::vector<double> triangles = plate_hz("plate_s6", plate_deck(s6.str(), all));
+  const std::vector<double> sub_triangles = plate_hz("plate_s3", plate_deck(s3.str(), all));
+  ASSERT_EQ(triangles.size(), 6u);
+  ASSERT_EQ(sub_triangles.size(), 6u);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(triangles[k], sub_triangles[k], 1e-9 * sub_triangles[k]) << k;
+}

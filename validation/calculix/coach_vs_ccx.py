@@ -21,7 +21,8 @@ deck, exported with --modes N, which both codes solve as written (`carbody solve
 --ccx-element S8R (shells-only decks, e.g. --model box): step 5 runs ccx on the deck rewritten by
 quadratic_shells.py as S8R/S6 on the same element layout (one mid-side node per edge), CalculiX's
 accurate shell: its S4 expands into one C3D8I brick through the thickness, too stiff in bending at
-car-body h / t; carbody still solves the S4 deck.
+car-body h / t; carbody still solves the S4 deck, or, with --same-deck (and --modes), the S8R deck
+itself (its .inp reader splits each S8R/S6 at the mid-side nodes into four of its facets).
 Both timed runs go through `/usr/bin/time -v` (wall clock, peak RSS) with the same thread count:
 OMP_NUM_THREADS and OPENBLAS_NUM_THREADS for both; for ccx also CCX_NPROC_STIFFNESS,
 CCX_NPROC_EQUATION_SOLVER, CCX_NPROC_RESULTS and NUMBER_OF_CPUS (the thread variables the
@@ -35,7 +36,7 @@ differs by more than --tolerance (default 1 %).
 
 usage: validation/calculix/coach_vs_ccx.py --size 0.5 [--model coach|box] [--carbody build/carbody]
        [--fmax 25 | --modes N] [--threads 2] [--work DIR] [--tolerance 0.01] [--suspended]
-       [--ccx-element S4|S8R]
+       [--ccx-element S4|S8R] [--same-deck]
 """
 import argparse
 import json
@@ -105,7 +106,12 @@ def main():
                         help="the coach on its secondary suspension (coach_suspended.yaml: springs to ground, no rigid modes)")
     parser.add_argument("--ccx-element", choices=["S4", "S8R"], default="S4",
                         help="CalculiX's shell: the deck's S4 (default), or S8R on the same layout (quadratic_shells.py)")
+    parser.add_argument("--same-deck", action="store_true",
+                        help="with --ccx-element S8R and --modes: carbody solves the S8R deck too (its reader "
+                             "splits each S8R/S6 into four of its facets), so both codes read one file")
     args = parser.parse_args()
+    if args.same_deck and (args.ccx_element != "S8R" or not args.modes):
+        parser.error("--same-deck needs --ccx-element S8R and --modes N")
 
     work = os.path.abspath(args.work or tempfile.mkdtemp(prefix=f"coach_vs_ccx_{args.size:g}_"))
     os.makedirs(work, exist_ok=True)
@@ -135,7 +141,11 @@ def main():
     export = [carbody, "export", os.path.join(work, model), "--format", "inp", "--out", deck, "-q"]
     if args.modes:
         notes = run(export + ["--modes", str(args.modes)]).stderr
-        run([carbody, "solve", deck, "--out", os.path.join(work, "carbody"), "-q"], env=env,
+        solved = deck
+        if args.same_deck:
+            solved = os.path.join(work, "deck_s8r.inp")
+            run([sys.executable, os.path.join(HERE, "quadratic_shells.py"), deck, solved])
+        run([carbody, "solve", solved, "--out", os.path.join(work, "carbody"), "-q"], env=env,
             timed=os.path.join(work, "carbody.time"))
         summary = json.load(open(os.path.join(work, "carbody", "summary.json")))
         n_modes = len(summary["frequencies_hz"])
@@ -149,7 +159,9 @@ def main():
     ccx_job = "deck"
     if args.ccx_element == "S8R":
         ccx_job = "deck_s8r"
-        run([sys.executable, os.path.join(HERE, "quadratic_shells.py"), deck, os.path.join(work, ccx_job + ".inp")])
+        if not args.same_deck:
+            run([sys.executable, os.path.join(HERE, "quadratic_shells.py"), deck,
+                 os.path.join(work, ccx_job + ".inp")])
     ccx_run = run(["ccx", "-i", ccx_job], cwd=work, env=ccx_env, timed=os.path.join(work, "ccx.time"))
     open(os.path.join(work, "ccx.log"), "w").write(ccx_run.stdout + ccx_run.stderr)
     ccx_threads = sorted({l.strip() for l in ccx_run.stdout.splitlines() if "cpu(s)" in l})
@@ -164,13 +176,20 @@ def main():
     version = next((l.strip() for l in version.splitlines() if "ersion" in l), "ccx")
 
     title = f"ICF coach ({model})" if args.model == "coach" else "shell box 24 x 3 x 3 m, 5 mm"
-    if args.ccx_element == "S8R":
+    if args.same_deck:
+        print(f"## {title}, S4 layout h = {args.size:g} m as S8R: carbody and CalculiX on the same S8R deck\n")
+    elif args.ccx_element == "S8R":
         print(f"## {title} h = {args.size:g} m: carbody (S4 deck) vs CalculiX S8R on the same element layout\n")
     else:
         print(f"## {title} h = {args.size:g} m: carbody vs CalculiX on the same deck\n")
     asked = (f"the {n_modes} lowest modes (*FREQUENCY {args.modes}), {n_rigid} rigid" if args.modes else
              f"{n_modes} modes below {args.fmax:g} Hz (carbody Sturm count, {n_rigid} rigid)")
-    print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; {asked}")
+    if args.same_deck:
+        print(f"- deck (both codes): {os.path.join(work, 'deck_s8r.inp')}; carbody splits each S8R/S6 into four "
+              f"of its facets: {summary['n_nodes']} nodes with the added centres, {summary['n_dofs']} equations; "
+              f"{asked}")
+    else:
+        print(f"- deck: {deck}: {summary['n_nodes']} nodes, {summary['n_dofs']} carbody equations; {asked}")
     if args.ccx_element == "S8R":
         print(f"- CalculiX deck: {os.path.join(work, ccx_job + '.inp')}, the deck's shells as S8R/S6 "
               f"(quadratic_shells.py: a mid-side node on every edge; ccx expands S8R into C3D20R)")

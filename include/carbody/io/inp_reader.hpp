@@ -8,7 +8,10 @@
 /// Keywords and their mapping (units converted to SI with DeckOptions::units):
 ///  - *NODE (NSET=), *ELEMENT (TYPE=, ELSET=), *NSET / *ELSET (GENERATE, nested set names).
 ///    Element types: S3 → Tri3, S4 / S4R → Quad4 (carbody's DKT/MITC4 shells; CalculiX expands
-///    shells to C3D6/C3D8I/C3D8R solids), M3D3 → Tri3, M3D4 / M3D4R → Quad4 membranes
+///    shells to C3D6/C3D8I/C3D8R solids), S8 / S8R and S6 / STRI65 (quadratic shells) → four
+///    Quad4 / Tri3 each, split at the mid-side nodes (an S8's centre node added at its
+///    serendipity centre, ids above the deck's; a note says so: carbody has no quadratic shell,
+///    the facet mesh is twice as fine), M3D3 → Tri3, M3D4 / M3D4R → Quad4 membranes
 ///    (elements/shell_membrane.hpp), B31 / B31R → 2-node beam, T3D2 → rod without torsion
 ///    (elements/rod.hpp, with *SOLID SECTION: the area, blank = 1), MASS, ROTARYI, SPRINGA,
 ///    SPRING1, SPRING2, DCOUP3D. Other types are an InputError.
