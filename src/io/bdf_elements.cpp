@@ -20,11 +20,45 @@ void BdfBuilder::read_shells() {
   };
   std::vector<Variant> variants;
   std::map<std::tuple<long, double, double>, std::size_t> index;
-  for (const char* name : {"CQUAD4", "CTRIA3"}) {
-    const bool quad = std::string(name) == "CQUAD4";
-    const int n = quad ? 4 : 3;
-    std::vector<int> nodes(static_cast<std::size_t>(n));
-    for (const Card* card : cards(name)) {
+  // The field layout of each shell connection card: corner grids, mid-side grids (the quadratic
+  // CQUAD8/CTRIA6, split into four facets, deck_common.hpp), ZOFFS, TFLAG and the first Ti.
+  // CQUADR/CTRIAR (MSC's shells with a drilling rotation) have CQUAD4's/CTRIA3's layout and are
+  // carbody's quad and triangle, whose membranes carry a drilling rotation too.
+  struct Layout {
+    const char* name;
+    int corners, midsides, zoffs, tflag, first_thickness;
+  };
+  static constexpr Layout kLayouts[] = {{"CQUAD4", 4, 0, 7, 9, 10},   {"CQUADR", 4, 0, 7, 9, 10},
+                                        {"CTRIA3", 3, 0, 6, 9, 10},   {"CTRIAR", 3, 0, 6, 9, 10},
+                                        {"CQUAD8", 4, 4, 15, 16, 10}, {"CTRIA6", 3, 3, 9, 13, 10}};
+  // Mid-side grids left blank on a CQUAD8/CTRIA6 (a straight edge): one node at the edge's
+  // midpoint, shared by the elements on that edge.
+  std::map<std::pair<int, int>, int> edge_midpoints;
+  const auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto found = edge_midpoints.find(key);
+    if (found != edge_midpoints.end()) return found->second;
+    Mesh& mesh = m_model.mesh;
+    const int node =
+        mesh.add_node(mesh.max_node_id() + 1, 0.5 * (mesh.coordinates(a) + mesh.coordinates(b)));
+    edge_midpoints.emplace(key, node);
+    return node;
+  };
+  for (const Layout& layout : kLayouts) {
+    const int n = layout.corners;
+    const bool quadratic = layout.midsides > 0;
+    const std::string name = layout.name;
+    if (!cards(layout.name).empty() && (name == "CQUADR" || name == "CTRIAR"))
+      m_notes.push_back(cards(layout.name).front()->where() + ": " + name + " read as carbody's " +
+                        (n == 4 ? "quad" : "triangle") +
+                        " (MSC's shell with a drilling rotation; carbody's membranes have one)");
+    if (!cards(layout.name).empty() && quadratic)
+      m_notes.push_back(cards(layout.name).front()->where() + ": " + name +
+                        " is not a quadratic shell in carbody: each element is split at its "
+                        "mid-side grids into four of carbody's " +
+                        (n == 4 ? "quads (with an added centre node)" : "triangles") +
+                        ", the facet mesh twice as fine (deck_common.hpp)");
+    for (const Card* card : cards(layout.name)) {
       const long eid = card->id(0, "EID");
       const long pid = card->integer_or(1, eid, "PID");
       const auto prop = m_shell_properties.find(pid);
@@ -32,16 +66,22 @@ void BdfBuilder::read_shells() {
                       card->where() << ": property " << pid
                                     << " is not a PSHELL (no PSHELL with that id in the deck; "
                                        "PCOMP/PCOMPG laminates are not supported)");
-      for (int k = 0; k < n; ++k) nodes[k] = node(card->integer(2 + k, "Gi"), *card, "Gi");
-      const double zoffs = card->real_or(quad ? 7 : 6, 0.0, "ZOFFS");
+      std::vector<int> nodes;
+      for (int k = 0; k < n; ++k) nodes.push_back(node(card->integer(2 + k, "Gi"), *card, "Gi"));
+      for (int k = 0; k < layout.midsides; ++k) {
+        const std::size_t field = static_cast<std::size_t>(2 + n + k);
+        nodes.push_back(card->blank(field) ? midpoint(nodes[k], nodes[(k + 1) % n])
+                                           : node(card->integer(field, "Gi"), *card, "Gi"));
+      }
+      const double zoffs = card->real_or(layout.zoffs, 0.0, "ZOFFS");
       CARBODY_REQUIRE(zoffs == 0.0 || !prop->second.membrane_only,
                       card->where() << ": ZOFFS = " << zoffs << " on a membrane-only PSHELL " << pid
                                     << " (an offset needs MID1 and MID2)");
       double thickness = prop->second.thickness;
-      const std::size_t tflag_at = quad ? 9 : 9;
       std::vector<double> corners;
       for (int k = 0; k < n; ++k) {
-        if (!card->blank(tflag_at + 1 + k)) corners.push_back(card->real(tflag_at + 1 + k, "Ti"));
+        const std::size_t field = static_cast<std::size_t>(layout.first_thickness + k);
+        if (!card->blank(field)) corners.push_back(card->real(field, "Ti"));
       }
       if (!corners.empty()) {
         CARBODY_REQUIRE(static_cast<int>(corners.size()) == n &&
@@ -53,7 +93,7 @@ void BdfBuilder::read_shells() {
                         card->where() << ": corner thicknesses T1..T" << n
                                       << " differ; variable thickness is not supported");
         thickness =
-            card->integer_or(tflag_at, 0, "TFLAG") == 1 ? corners[0] * thickness : corners[0];
+            card->integer_or(layout.tflag, 0, "TFLAG") == 1 ? corners[0] * thickness : corners[0];
       }
       const auto key = std::make_tuple(pid, thickness, zoffs);
       auto found = index.find(key);
@@ -61,8 +101,14 @@ void BdfBuilder::read_shells() {
         found = index.emplace(key, variants.size()).first;
         variants.push_back({pid, thickness, zoffs, {}});
       }
-      variants[found->second].cells.push_back(
-          m_model.mesh.add_cell(quad ? CellType::Quad4 : CellType::Tri3, nodes, eid));
+      std::vector<int>& cells = variants[found->second].cells;
+      if (quadratic) {
+        const std::vector<int> split = add_quadratic_shell_cells(m_model.mesh, nodes, eid);
+        cells.insert(cells.end(), split.begin(), split.end());
+      } else {
+        cells.push_back(
+            m_model.mesh.add_cell(n == 4 ? CellType::Quad4 : CellType::Tri3, nodes, eid));
+      }
     }
   }
   std::map<long, int> count;

@@ -45,13 +45,13 @@ const std::set<std::string> kNoEffectCards = {
     "DRESP1", "DRESP2", "DRESP3", "DCONSTR", "DCONADD", "DSCREEN", "DOPTPRM", "DEQATN", "DTABLE"};
 /// Named in the messages that reject an element card.
 constexpr const char* kSupportedElements =
-    "(supported elements: CQUAD4, CTRIA3, CBAR, CBEAM, CROD, CONROD, CBUSH, CELAS1/2, CONM1/2, "
-    "CMASS1/2, RBE2, RBE3, RBAR)";
+    "(supported elements: CQUAD4, CTRIA3, CQUADR, CTRIAR, CQUAD8, CTRIA6, CBAR, CBEAM, CROD, "
+    "CONROD, CBUSH, CELAS1/2, CONM1/2, CMASS1/2, RBE2, RBE3, RBAR)";
 const std::set<std::string> kUnsupportedCards = {
-    "CTUBE",  "CQUAD8",  "CTRIA6",  "CQUADR", "CTRIAR", "CQUAD",   "CSHEAR", "CHEXA", "CPENTA",
-    "CTETRA", "CPYRAM",  "CBEND",   "CELAS3", "CELAS4", "CMASS3",  "CMASS4", "CGAP",  "CWELD",
-    "CFAST",  "CSEAM",   "RBAR1",   "RBE1",   "RROD",   "RSPLINE", "RTRPLT", "GENEL", "SPOINT",
-    "EPOINT", "CBUSH1D", "CBUSH2D", "CONM3",  "DMIG",   "CORD3G"};
+    "CTUBE",   "CQUAD",   "CSHEAR", "CHEXA",   "CPENTA", "CTETRA", "CPYRAM", "CBEND",
+    "CELAS3",  "CELAS4",  "CMASS3", "CMASS4",  "CGAP",   "CWELD",  "CFAST",  "CSEAM",
+    "RBAR1",   "RBE1",    "RROD",   "RSPLINE", "RTRPLT", "GENEL",  "SPOINT", "EPOINT",
+    "CBUSH1D", "CBUSH2D", "CONM3",  "DMIG",    "CORD3G"};
 
 }  // namespace
 
@@ -89,12 +89,12 @@ Model BdfBuilder::build() {
 void BdfBuilder::index_cards() {
   std::map<std::string, std::pair<int, std::string>> no_effect, unknown;
   static const std::set<std::string> handled = {
-      "GRID",  "GRDSET", "CORD2R", "CORD2C", "CORD2S", "CORD1R", "CORD1C", "CORD1S",
-      "MAT1",  "PSHELL", "PBAR",   "PBARL",  "PBEAM",  "PBEAML", "PBUSH",  "PELAS",
-      "PMASS", "CQUAD4", "CTRIA3", "CBAR",   "CBEAM",  "CROD",   "CONROD", "PROD",
-      "BAROR", "BEAMOR", "CONM2",  "CONM1",  "CMASS1", "CMASS2", "CELAS1", "CELAS2",
-      "CBUSH", "RBE2",   "RBE3",   "RBAR",   "SPC",    "SPC1",   "SPCADD", "EIGRL",
-      "EIGR",  "PARAM",  "MPC",    "MPCADD", "ASET",   "ASET1",  "OMIT",   "OMIT1"};
+      "GRID",   "GRDSET", "CORD2R", "CORD2C", "CORD2S", "CORD1R", "CORD1C", "CORD1S", "MAT1",
+      "PSHELL", "PBAR",   "PBARL",  "PBEAM",  "PBEAML", "PBUSH",  "PELAS",  "PMASS",  "CQUAD4",
+      "CTRIA3", "CQUADR", "CTRIAR", "CQUAD8", "CTRIA6", "CBAR",   "CBEAM",  "CROD",   "CONROD",
+      "PROD",   "BAROR",  "BEAMOR", "CONM2",  "CONM1",  "CMASS1", "CMASS2", "CELAS1", "CELAS2",
+      "CBUSH",  "RBE2",   "RBE3",   "RBAR",   "SPC",    "SPC1",   "SPCADD", "EIGRL",  "EIGR",
+      "PARAM",  "MPC",    "MPCADD", "ASET",   "ASET1",  "OMIT",   "OMIT1"};
   for (const Card& card : m_deck.cards) {
     if (handled.count(card.name)) {
       m_by_name[card.name].push_back(&card);

@@ -307,6 +307,31 @@ double line_angle_deg(const Vec3& axis, const Vec3& v) {
 
 }  // namespace
 
+std::vector<int> add_quadratic_shell_cells(Mesh& mesh, std::vector<int>& nodes, long id) {
+  CARBODY_ASSERT(nodes.size() == 8 || nodes.size() == 6);
+  const std::vector<int> n = nodes;
+  std::vector<int> cells;
+  if (n.size() == 8) {
+    Vec3 centre = Vec3::Zero();
+    for (int k = 0; k < 4; ++k)
+      centre += -0.25 * mesh.coordinates(n[k]) + 0.5 * mesh.coordinates(n[k + 4]);
+    const int c = mesh.add_node(mesh.max_node_id() + 1, centre);
+    for (const auto& q : {std::array<int, 4>{n[0], n[4], c, n[7]},
+                          {n[4], n[1], n[5], c},
+                          {c, n[5], n[2], n[6]},
+                          {n[7], c, n[6], n[3]}})
+      cells.push_back(mesh.add_cell(CellType::Quad4, {q[0], q[1], q[2], q[3]}, id));
+    nodes.push_back(c);
+  } else {
+    for (const auto& t : {std::array<int, 3>{n[0], n[3], n[5]},
+                          {n[3], n[1], n[4]},
+                          {n[5], n[4], n[2]},
+                          {n[3], n[4], n[5]}})
+      cells.push_back(mesh.add_cell(CellType::Tri3, {t[0], t[1], t[2]}, id));
+  }
+  return cells;
+}
+
 void add_shell_group(Model& model, const std::string& group_name, const std::string& material_name,
                      const ShellSection& section, const std::vector<int>& cells) {
   ShellProperty shell;

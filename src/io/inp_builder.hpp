@@ -78,7 +78,6 @@ class InpBuilder {
   void read_sections();
   static std::string unique_name(const std::string& base, std::set<std::string>& used);
   double offset_value(const std::string& text, const Block& block) const;
-  void split_quadratic_shell(long id, ElementData& element);
   void read_membrane_section(const Block& block, std::set<std::string>& used_names);
   void read_truss_section(const Block& block, std::set<std::string>& used_names);
   void read_beam_section(const Block& block, std::set<std::string>& used_names);

@@ -57,7 +57,7 @@ void InpBuilder::read_elements(const Block& block) {
                       (quadratic_quad ? "quads (with an added centre node, ids above the "
                                         "deck's)"
                                       : "triangles") +
-                      ", the facet mesh twice as fine (inp_reader.hpp)");
+                      ", the facet mesh twice as fine (deck_common.hpp)");
   if (type == "S4R")
     m_notes.push_back(block.where() + ": S4R is modelled with carbody's full-integration MITC4");
   if (type == "M3D4R")
@@ -89,38 +89,12 @@ void InpBuilder::read_elements(const Block& block) {
           triangle ? CellType::Tri3 : (quad ? CellType::Quad4 : CellType::Line2);
       element.cells.push_back(m_model.mesh.add_cell(cell_type, element.nodes, id));
     } else if (quadratic_quad || quadratic_triangle) {
-      split_quadratic_shell(id, element);
+      // The centre node joins the element's nodes, so that element sets reach it.
+      element.cells = add_quadratic_shell_cells(m_model.mesh, element.nodes, id);
     }
     m_elements[id] = element;
     m_element_order.push_back(id);
     if (!elset.empty()) m_elsets[elset].push_back(id);
-  }
-}
-
-/// The four linear facets of a quadratic shell through its mid-side nodes (ids: the element's).
-/// S8/S8R (corners 0–3 counter-clockwise, mid-sides 4 = 0–1, 5 = 1–2, 6 = 2–3, 7 = 3–0): a centre
-/// node at the serendipity centre x_c = −¼ Σ corners + ½ Σ mid-sides (appended to the element's
-/// nodes, so that element sets reach it) and the quads (0, 4, c, 7), (4, 1, 5, c), (c, 5, 2, 6),
-/// (7, c, 6, 3); S6/STRI65 (mid-sides 3 = 0–1, 4 = 1–2, 5 = 2–0): the triangles (0, 3, 5),
-/// (3, 1, 4), (5, 4, 2), (3, 4, 5). Each keeps the element's orientation.
-void InpBuilder::split_quadratic_shell(long id, ElementData& element) {
-  const std::vector<int>& n = element.nodes;
-  Mesh& mesh = m_model.mesh;
-  if (n.size() == 8) {
-    Vec3 centre = Vec3::Zero();
-    for (int k = 0; k < 4; ++k)
-      centre += -0.25 * mesh.coordinates(n[k]) + 0.5 * mesh.coordinates(n[k + 4]);
-    const int c = mesh.add_node(mesh.max_node_id() + 1, centre);
-    const std::vector<std::array<int, 4>> quads = {
-        {n[0], n[4], c, n[7]}, {n[4], n[1], n[5], c}, {c, n[5], n[2], n[6]}, {n[7], c, n[6], n[3]}};
-    for (const auto& q : quads)
-      element.cells.push_back(mesh.add_cell(CellType::Quad4, {q[0], q[1], q[2], q[3]}, id));
-    element.nodes.push_back(c);
-  } else {
-    const std::vector<std::array<int, 3>> triangles = {
-        {n[0], n[3], n[5]}, {n[3], n[1], n[4]}, {n[5], n[4], n[2]}, {n[3], n[4], n[5]}};
-    for (const auto& t : triangles)
-      element.cells.push_back(mesh.add_cell(CellType::Tri3, {t[0], t[1], t[2]}, id));
   }
 }
 

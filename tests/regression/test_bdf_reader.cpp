@@ -1218,3 +1218,101 @@ TEST(BdfReader, TwoBarCantileverWithMasslessRotationsGivesTheTwoMassFrequencies)
     EXPECT_NEAR(frequency_hz(outcome.modal.omega2(i)) / expected[i], 1.0, 1e-3) << "mode " << i + 1;
   }
 }
+
+namespace {
+
+/// A plate 1 × 1 m on the 5 × 5 grid of GRIDs 1 + i + 5 j (x = i/4, y = j/4) of which `grids`
+/// are written, clamped at the grids `clamped` (SPC1 list) of x = 0, steel 10 mm, consistent
+/// mass: its 6 lowest frequencies [Hz] with the shell connection cards `elements`.
+std::vector<double> bdf_plate_hz(const std::string& name, const std::string& elements,
+                                 const std::vector<int>& grids,
+                                 const std::string& clamped = "1,6,11,16,21") {
+  std::ostringstream deck;
+  deck << "SOL 103\nCEND\nSPC = 1\nMETHOD = 1\nBEGIN BULK\nEIGRL,1,,,6\nPARAM,COUPMASS,1\n"
+       << "MAT1,1,2.1+11,,.3,7850.\nPSHELL,1,1,.01,1\nSPC1,1,123456," << clamped << "\n";
+  for (int id : grids)
+    deck << "GRID," << id << ",," << ((id - 1) % 5) / 4.0 << "," << ((id - 1) / 5) / 4.0 << ",0.\n";
+  deck << elements;
+  const SolveOutcome outcome = solve_model(read_deck(name, deck.str()), false);
+  EXPECT_EQ(outcome.status, SolveStatus::Ok) << outcome.message;
+  std::vector<double> f;
+  for (int i = 0; i < outcome.modal.omega2.size(); ++i)
+    f.push_back(frequency_hz(outcome.modal.omega2(i)));
+  return f;
+}
+
+int plate_grid(int i, int j) { return 1 + i + 5 * j; }
+
+void expect_same_hz(const std::vector<double>& f, const std::vector<double>& reference,
+                    const std::string& what) {
+  ASSERT_EQ(f.size(), reference.size()) << what;
+  for (std::size_t k = 0; k < f.size(); ++k)
+    EXPECT_NEAR(f[k], reference[k], 1e-9 * reference[k]) << what << " mode " << k + 1;
+}
+
+}  // namespace
+
+// CQUADR/CTRIAR are carbody's quad and triangle; CQUAD8/CTRIA6 are split at their mid-side grids
+// into four of them (deck_common.hpp): a 2 × 2 CQUAD8 plate is the 4 × 4 CQUAD4 plate on the same
+// grid (its centre nodes added), also with the mid-side grids left blank (each then one node at
+// its edge's midpoint, shared by the two elements on the edge), and a CTRIA6 plate is the CTRIA3
+// plate of its sub-triangles — to roundoff. Before, each of these cards was an input error.
+TEST(BdfReader, QuadraticAndDrillingShellCardsAreCarbodysFacets) {
+  std::vector<int> all, corners_and_midsides, corners;
+  for (int id = 1; id <= 25; ++id) {
+    const int i = (id - 1) % 5, j = (id - 1) / 5;
+    all.push_back(id);
+    if (!(i % 2 == 1 && j % 2 == 1)) corners_and_midsides.push_back(id);
+    if (i % 2 == 0 && j % 2 == 0) corners.push_back(id);
+  }
+  std::ostringstream quad4, quadr;
+  for (int j = 0, e = 1; j < 4; ++j)
+    for (int i = 0; i < 4; ++i, ++e) {
+      const std::string grids = std::to_string(plate_grid(i, j)) + "," +
+                                std::to_string(plate_grid(i + 1, j)) + "," +
+                                std::to_string(plate_grid(i + 1, j + 1)) + "," +
+                                std::to_string(plate_grid(i, j + 1)) + "\n";
+      quad4 << "CQUAD4," << e << ",1," << grids;
+      quadr << "CQUADR," << e << ",1," << grids;
+    }
+  std::ostringstream quad8, quad8_blank, tria6, tria3;
+  for (int J = 0, e = 1; J < 2; ++J)
+    for (int I = 0; I < 2; ++I, ++e) {
+      const int i = 2 * I, j = 2 * J;
+      quad8 << "CQUAD8," << e << ",1," << plate_grid(i, j) << "," << plate_grid(i + 2, j) << ","
+            << plate_grid(i + 2, j + 2) << "," << plate_grid(i, j + 2) << ","
+            << plate_grid(i + 1, j) << "," << plate_grid(i + 2, j + 1) << "\n,"
+            << plate_grid(i + 1, j + 2) << "," << plate_grid(i, j + 1) << "\n";
+      quad8_blank << "CQUAD8," << e << ",1," << plate_grid(i, j) << "," << plate_grid(i + 2, j)
+                  << "," << plate_grid(i + 2, j + 2) << "," << plate_grid(i, j + 2) << "\n";
+      const int lower[6] = {plate_grid(i, j),         plate_grid(i + 2, j),
+                            plate_grid(i + 2, j + 2), plate_grid(i + 1, j),
+                            plate_grid(i + 2, j + 1), plate_grid(i + 1, j + 1)};
+      const int upper[6] = {plate_grid(i, j),         plate_grid(i + 2, j + 2),
+                            plate_grid(i, j + 2),     plate_grid(i + 1, j + 1),
+                            plate_grid(i + 1, j + 2), plate_grid(i, j + 1)};
+      int k = 0;
+      for (const int* n : {lower, upper}) {
+        const int id = 10 * e + k++;
+        tria6 << "CTRIA6," << id << ",1," << n[0] << "," << n[1] << "," << n[2] << "," << n[3]
+              << "," << n[4] << "," << n[5] << "\n";
+        const int sub[4][3] = {
+            {n[0], n[3], n[5]}, {n[3], n[1], n[4]}, {n[5], n[4], n[2]}, {n[3], n[4], n[5]}};
+        for (int t = 0; t < 4; ++t)
+          tria3 << "CTRIA3," << 100 * id + t << ",1," << sub[t][0] << "," << sub[t][1] << ","
+                << sub[t][2] << "\n";
+      }
+    }
+  const std::vector<double> reference = bdf_plate_hz("plate_cquad4", quad4.str(), all);
+  ASSERT_EQ(reference.size(), 6u);
+  expect_same_hz(bdf_plate_hz("plate_cquadr", quadr.str(), all), reference, "CQUADR");
+  expect_same_hz(bdf_plate_hz("plate_cquad8", quad8.str(), corners_and_midsides), reference,
+                 "CQUAD8");
+  // Without mid-side grids the deck cannot hold the edge midpoints: both plates clamped at the
+  // corner grids of x = 0 only.
+  expect_same_hz(bdf_plate_hz("plate_cquad8_blank", quad8_blank.str(), corners, "1,11,21"),
+                 bdf_plate_hz("plate_cquad4_corners", quad4.str(), all, "1,11,21"),
+                 "CQUAD8, blank mid-sides");
+  expect_same_hz(bdf_plate_hz("plate_ctria6", tria6.str(), all),
+                 bdf_plate_hz("plate_ctria3", tria3.str(), all), "CTRIA6");
+}

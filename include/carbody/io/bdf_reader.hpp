@@ -14,7 +14,10 @@
 ///  - GRID (CP, CD, PS; SEID must be 0), GRDSET, CORD2R/C/S and CORD1R/C/S: positions to basic;
 ///    CD frames are used for SPC/SPC1/PS components, CBAR/CBEAM orientation and offsets (OFFT G),
 ///    CONM2/CONM1 with CID, CELAS/CMASS components and RBE2 CM.
-///  - CQUAD4, CTRIA3 + PSHELL + MAT1: one mesh group per (PID, thickness, ZOFFS), named
+///  - CQUAD4, CTRIA3 (and CQUADR, CTRIAR: MSC's shells with a drilling rotation, read as the
+///    same facets; CQUAD8, CTRIA6: split at their mid-side grids into four facets each, a blank
+///    mid-side grid being the edge's midpoint, deck_common.hpp, add_quadratic_shell_cells)
+///    + PSHELL + MAT1: one mesh group per (PID, thickness, ZOFFS), named
 ///    PSHELL_<pid> (variants PSHELL_<pid>_2, ...); ZOFFS → ShellSection::offset; PSHELL NSM
 ///    folded into ρ. A PSHELL with MID1 and no MID2 is a membrane (ShellSection::membrane_only,
 ///    elements/shell_membrane.hpp: no bending, transverse shear or drilling stiffness, as

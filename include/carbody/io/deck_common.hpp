@@ -119,6 +119,16 @@ struct BeamCell {
   std::array<unsigned char, 2> releases{{0, 0}};
 };
 
+/// The four linear facets of a quadratic shell through its mid-side nodes, added to `mesh` with
+/// the element's id; returns their cell indices. carbody has no quadratic shell: the readers
+/// split CalculiX/Abaqus S8/S8R/S6/STRI65 and Nastran CQUAD8/CTRIA6 so, the facet mesh twice as
+/// fine. 8 nodes (corners 0–3 counter-clockwise, mid-sides 4 = 0–1, 5 = 1–2, 6 = 2–3, 7 = 3–0): a
+/// centre node (id above the mesh's highest) at the serendipity centre x_c = −¼ Σ corners +
+/// ½ Σ mid-sides, appended to `nodes`, and the quads (0, 4, c, 7), (4, 1, 5, c), (c, 5, 2, 6),
+/// (7, c, 6, 3); 6 nodes (mid-sides 3 = 0–1, 4 = 1–2, 5 = 2–0): the triangles (0, 3, 5),
+/// (3, 1, 4), (5, 4, 2), (3, 4, 5). Each facet keeps the element's orientation.
+std::vector<int> add_quadratic_shell_cells(Mesh& mesh, std::vector<int>& nodes, long id);
+
 /// Adds a mesh group `group_name` of the given shell cells and its ShellProperty.
 void add_shell_group(Model& model, const std::string& group_name, const std::string& material_name,
                      const ShellSection& section, const std::vector<int>& cells);
