@@ -78,7 +78,8 @@ class InpBuilder {
   void read_sections();
   static std::string unique_name(const std::string& base, std::set<std::string>& used);
   double offset_value(const std::string& text, const Block& block) const;
-  void read_membrane_section(const Block& block, std::set<std::string>& used_names);
+  void read_shell_section(const Block& block, std::set<std::string>& used_names);
+  std::vector<int> cells_of(const std::vector<long>& ids) const;
   void read_truss_section(const Block& block, std::set<std::string>& used_names);
   void read_beam_section(const Block& block, std::set<std::string>& used_names);
   BeamSectionShape beam_section_shape(const Block& block, const DataLine& dims_line,

@@ -130,29 +130,8 @@ std::vector<long> InpBuilder::section_elements(const Block& block,
 void InpBuilder::read_sections() {
   std::set<std::string> used_names;
   for (const Block& block : m_blocks) {
-    if (block.keyword == "SHELLSECTION") {
-      CARBODY_REQUIRE(!block.has("COMPOSITE"), block.where()
-                                                   << ": COMPOSITE shells are not supported");
-      CARBODY_REQUIRE(!block.has("NODALTHICKNESS"), block.where()
-                                                        << ": NODAL THICKNESS is not supported");
-      const std::vector<long> ids =
-          section_elements(block, {"S3", "S4", "S4R", "S6", "STRI65", "S8", "S8R"});
-      CARBODY_REQUIRE(!block.data.empty(), block.where() << ": the thickness line is missing");
-      ShellSection section;
-      section.material = material(block.required("MATERIAL"), block);
-      section.thickness = number(block, block.data[0], 0, "thickness") * m_units.length;
-      const double offset = block.has("OFFSET") ? offset_value(block.param("OFFSET"), block) : 0.0;
-      section.offset =
-          -offset * section.thickness;  // OFFSET = 0.5: the nodes lie on the top surface
-      std::vector<int> cells;
-      for (long id : ids) {
-        const std::vector<int>& own = m_elements.at(id).cells;
-        cells.insert(cells.end(), own.begin(), own.end());
-      }
-      add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
-                      to_upper(block.required("MATERIAL")), section, cells);
-    } else if (block.keyword == "MEMBRANESECTION") {
-      read_membrane_section(block, used_names);
+    if (block.keyword == "SHELLSECTION" || block.keyword == "MEMBRANESECTION") {
+      read_shell_section(block, used_names);
     } else if (block.keyword == "BEAMSECTION" || block.keyword == "BEAMGENERALSECTION") {
       read_beam_section(block, used_names);
     } else if (block.keyword == "SOLIDSECTION") {
@@ -177,27 +156,39 @@ double InpBuilder::offset_value(const std::string& text, const Block& block) con
   return *value;
 }
 
-/// *MEMBRANE SECTION of M3D3/M3D4/M3D4R membranes: the thickness on the first data line
-/// (ShellSection::membrane_only, elements/shell_membrane.hpp); a membrane has no offset.
-void InpBuilder::read_membrane_section(const Block& block, std::set<std::string>& used_names) {
-  CARBODY_REQUIRE(!block.has("OFFSET"), block.where()
-                                            << ": OFFSET on a *MEMBRANE SECTION is not supported "
-                                               "(a membrane has no bending to offset)");
+/// *SHELL SECTION (S3, S4, S4R and the split quadratic shells; OFFSET in thicknesses) and
+/// *MEMBRANE SECTION (M3D3, M3D4, M3D4R: ShellSection::membrane_only, no OFFSET): the thickness
+/// on the first data line, one mesh group per section named after its ELSET.
+void InpBuilder::read_shell_section(const Block& block, std::set<std::string>& used_names) {
+  const bool membrane = block.keyword == "MEMBRANESECTION";
+  CARBODY_REQUIRE(!block.has("COMPOSITE"), block.where() << ": COMPOSITE shells are not supported");
   CARBODY_REQUIRE(!block.has("NODALTHICKNESS"), block.where()
                                                     << ": NODAL THICKNESS is not supported");
-  const std::vector<long> ids = section_elements(block, {"M3D3", "M3D4", "M3D4R"});
+  CARBODY_REQUIRE(!membrane || !block.has("OFFSET"),
+                  block.where() << ": OFFSET on a *MEMBRANE SECTION is not supported (a membrane "
+                                   "has no bending to offset)");
+  const std::vector<long> ids =
+      membrane ? section_elements(block, {"M3D3", "M3D4", "M3D4R"})
+               : section_elements(block, {"S3", "S4", "S4R", "S6", "STRI65", "S8", "S8R"});
   CARBODY_REQUIRE(!block.data.empty(), block.where() << ": the thickness line is missing");
   ShellSection section;
   section.material = material(block.required("MATERIAL"), block);
   section.thickness = number(block, block.data[0], 0, "thickness") * m_units.length;
-  section.membrane_only = true;
+  const double offset = block.has("OFFSET") ? offset_value(block.param("OFFSET"), block) : 0.0;
+  section.offset = -offset * section.thickness;  // OFFSET = 0.5: the nodes lie on the top surface
+  section.membrane_only = membrane;
+  add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
+                  to_upper(block.required("MATERIAL")), section, cells_of(ids));
+}
+
+/// The mesh cells of the elements `ids`, in order (four for a split quadratic shell).
+std::vector<int> InpBuilder::cells_of(const std::vector<long>& ids) const {
   std::vector<int> cells;
   for (long id : ids) {
     const std::vector<int>& own = m_elements.at(id).cells;
     cells.insert(cells.end(), own.begin(), own.end());
   }
-  add_shell_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
-                  to_upper(block.required("MATERIAL")), section, cells);
+  return cells;
 }
 
 /// *SOLID SECTION of T3D2 trusses: the area on the first data line (blank: 1, as Abaqus and
@@ -212,13 +203,8 @@ void InpBuilder::read_truss_section(const Block& block, std::set<std::string>& u
           : number(block, block.data[0], 0, "area");
   CARBODY_REQUIRE(area > 0.0, block.where() << ": the truss area must be > 0, got " << area);
   section.area = area * m_units.area();
-  std::vector<int> cells;
-  for (long id : ids) {
-    const std::vector<int>& own = m_elements.at(id).cells;
-    cells.insert(cells.end(), own.begin(), own.end());
-  }
   add_rod_group(m_model, unique_name(to_upper(block.required("ELSET")), used_names),
-                to_upper(block.required("MATERIAL")), section, cells);
+                to_upper(block.required("MATERIAL")), section, cells_of(ids));
 }
 
 void InpBuilder::read_beam_section(const Block& block, std::set<std::string>& used_names) {

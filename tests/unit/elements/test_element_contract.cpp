@@ -51,6 +51,16 @@ std::array<Vec3, N> placed(const std::array<Vec3, N>& local) {
   return x;
 }
 
+/// The facets of the shell and membrane samples, in their plane: a convex quad and a triangle
+/// with their areas (shoelace formula, ½|Σ (x_i y_{i+1} − x_{i+1} y_i)|, and ½|a × b|).
+const std::array<Vec3, 4> kSampleQuad{
+    {Vec3(0, 0, 0), Vec3(0.5, 0.05, 0), Vec3(0.55, 0.42, 0), Vec3(-0.04, 0.38, 0)}};
+const double kSampleQuadArea =
+    0.5 * ((0.0 * 0.05 - 0.5 * 0.0) + (0.5 * 0.42 - 0.55 * 0.05) + (0.55 * 0.38 - (-0.04) * 0.42) +
+           ((-0.04) * 0.0 - 0.0 * 0.38));
+const std::array<Vec3, 3> kSampleTriangle{{Vec3(0, 0, 0), Vec3(0.6, 0.1, 0), Vec3(0.2, 0.45, 0)}};
+const double kSampleTriangleArea = 0.5 * (0.6 * 0.45 - 0.2 * 0.1);
+
 ShellSection shell_section(double offset) {
   ShellSection s;
   s.material = kSteel;
@@ -62,15 +72,9 @@ ShellSection shell_section(double offset) {
 template <>
 struct ContractCase<ShellMitc4> {
   static std::vector<Sample<ShellMitc4>> samples() {
-    // Convex quad in its plane: area by the shoelace formula, ½|Σ (x_i y_{i+1} − x_{i+1} y_i)|.
-    const std::array<Vec3, 4> local{
-        {Vec3(0, 0, 0), Vec3(0.5, 0.05, 0), Vec3(0.55, 0.42, 0), Vec3(-0.04, 0.38, 0)}};
-    double twice_area = 0.0;
-    for (int i = 0; i < 4; ++i)
-      twice_area += local[i].x() * local[(i + 1) % 4].y() - local[(i + 1) % 4].x() * local[i].y();
-    const double mass = kSteel.rho * 0.004 * 0.5 * std::abs(twice_area);
-    return {{"quad", placed(local), shell_section(0.0), 6, true, mass},
-            {"offset quad", placed(local), shell_section(0.01), 6, true, mass}};
+    const double mass = kSteel.rho * 0.004 * kSampleQuadArea;
+    return {{"quad", placed(kSampleQuad), shell_section(0.0), 6, true, mass},
+            {"offset quad", placed(kSampleQuad), shell_section(0.01), 6, true, mass}};
   }
   static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
 };
@@ -78,11 +82,9 @@ struct ContractCase<ShellMitc4> {
 template <>
 struct ContractCase<ShellTri3> {
   static std::vector<Sample<ShellTri3>> samples() {
-    const std::array<Vec3, 3> local{{Vec3(0, 0, 0), Vec3(0.6, 0.1, 0), Vec3(0.2, 0.45, 0)}};
-    const double area = 0.5 * (local[1] - local[0]).cross(local[2] - local[0]).norm();
-    const double mass = kSteel.rho * 0.004 * area;
-    return {{"triangle", placed(local), shell_section(0.0), 6, true, mass},
-            {"offset triangle", placed(local), shell_section(-0.006), 6, true, mass}};
+    const double mass = kSteel.rho * 0.004 * kSampleTriangleArea;
+    return {{"triangle", placed(kSampleTriangle), shell_section(0.0), 6, true, mass},
+            {"offset triangle", placed(kSampleTriangle), shell_section(-0.006), 6, true, mass}};
   }
   static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
 };
@@ -96,14 +98,9 @@ ShellSection membrane_section() {
 template <>
 struct ContractCase<MembraneQuad4> {
   static std::vector<Sample<MembraneQuad4>> samples() {
-    const std::array<Vec3, 4> local{
-        {Vec3(0, 0, 0), Vec3(0.5, 0.05, 0), Vec3(0.55, 0.42, 0), Vec3(-0.04, 0.38, 0)}};
-    double twice_area = 0.0;
-    for (int i = 0; i < 4; ++i)
-      twice_area += local[i].x() * local[(i + 1) % 4].y() - local[(i + 1) % 4].x() * local[i].y();
-    const double mass = kSteel.rho * 0.004 * 0.5 * std::abs(twice_area);
     // In-plane stiffness only: 8 in-plane DOFs − 3 rigid = rank 5, so 24 − 5 zero-energy modes.
-    return {{"membrane quad", placed(local), membrane_section(), 19, true, mass}};
+    return {{"membrane quad", placed(kSampleQuad), membrane_section(), 19, true,
+             kSteel.rho * 0.004 * kSampleQuadArea}};
   }
   static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
 };
@@ -111,11 +108,9 @@ struct ContractCase<MembraneQuad4> {
 template <>
 struct ContractCase<MembraneTri3> {
   static std::vector<Sample<MembraneTri3>> samples() {
-    const std::array<Vec3, 3> local{{Vec3(0, 0, 0), Vec3(0.6, 0.1, 0), Vec3(0.2, 0.45, 0)}};
-    const double area = 0.5 * (local[1] - local[0]).cross(local[2] - local[0]).norm();
     // The constant-strain triangle: rank 3, so 18 − 3 zero-energy modes.
-    return {{"membrane triangle", placed(local), membrane_section(), 15, true,
-             kSteel.rho * 0.004 * area}};
+    return {{"membrane triangle", placed(kSampleTriangle), membrane_section(), 15, true,
+             kSteel.rho * 0.004 * kSampleTriangleArea}};
   }
   static ShellSection rotated(const ShellSection& s, const Mat3&) { return s; }
 };
