@@ -222,6 +222,9 @@ void require_valid_section(const ShellSection& section, const char* kernel) {
   const IsotropicMaterial& material = section.material;
   CARBODY_REQUIRE(section.thickness > 0.0 && std::isfinite(section.thickness),
                   kernel << ": shell thickness must be > 0 m (got " << section.thickness << ")");
+  CARBODY_REQUIRE(
+      section.bending_ratio > 0.0 && std::isfinite(section.bending_ratio),
+      kernel << ": shell bending ratio 12I/h³ must be > 0 (got " << section.bending_ratio << ")");
   CARBODY_REQUIRE(std::isfinite(section.offset),
                   kernel << ": shell offset must be finite (got " << section.offset << " m)");
   CARBODY_REQUIRE(material.E > 0.0 && std::isfinite(material.E),

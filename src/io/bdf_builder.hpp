@@ -57,6 +57,7 @@ struct ShellPropertyData {
   double thickness = 0.0;      ///< [deck length]
   double nsm = 0.0;            ///< [deck mass / area]
   bool membrane_only = false;  ///< MID1 without MID2 (ShellSection::membrane_only)
+  double bending_ratio = 1.0;  ///< 12I/T**3 × E(MID2)/E(MID1) (ShellSection::bending_ratio)
 };
 
 struct BushPropertyData {

@@ -122,6 +122,7 @@ void BdfBuilder::read_shells() {
     section.thickness = v.thickness * m_units.length;
     section.offset = v.offset * m_units.length;
     section.membrane_only = p.membrane_only;
+    section.bending_ratio = p.bending_ratio;
     if (p.nsm != 0.0) {
       // Non-structural mass per area folded into the density (exact in translation).
       section.material.rho += p.nsm * m_wtmass * m_units.areal_density() / section.thickness;

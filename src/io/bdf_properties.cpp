@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <carbody/core/error.hpp>
 #include <cmath>
+#include <sstream>
 
 #include "bdf_builder.hpp"
 
@@ -97,17 +98,26 @@ void BdfBuilder::read_properties() {
       m_shell_properties[id] = p;
       continue;
     }
-    CARBODY_REQUIRE(card->real_or(4, 1.0, "12I/T**3") == 1.0 ||
-                        std::abs(card->real(4, "12I/T**3") - 1.0) < 1e-6,
-                    card->where() << ": 12I/T**3 = " << card->text(4)
-                                  << " (scaled bending stiffness) is not supported");
+    // 12I/T**3 and MID2's modulus scale the bending stiffness (ShellSection::bending_ratio):
+    // D = (12I/T³) · E₂T³/(12(1 − ν²)) with E₂ of MID2; ν must be one for both materials.
+    p.bending_ratio = card->real_or(4, 1.0, "12I/T**3");
+    CARBODY_REQUIRE(p.bending_ratio > 0.0 && std::isfinite(p.bending_ratio),
+                    card->where() << ": 12I/T**3 = " << card->text(4) << " must be > 0");
     if (*mid2 != *mid1) {
       const IsotropicMaterial& a = material(*mid1, *card).si;
       const IsotropicMaterial& b = material(*mid2, *card).si;
-      CARBODY_REQUIRE(
-          a.E == b.E && a.nu == b.nu,
-          card->where()
-              << ": MID2 differs from MID1; one isotropic material per shell is supported");
+      CARBODY_REQUIRE(a.nu == b.nu, card->where()
+                                        << ": MID2 has another Poisson's ratio than MID1 (" << b.nu
+                                        << " against " << a.nu
+                                        << "); an isotropic shell with one ν is supported");
+      p.bending_ratio *= b.E / a.E;
+    }
+    if (p.bending_ratio != 1.0) {
+      std::ostringstream note;
+      note << card->where() << ": bending stiffness " << p.bending_ratio
+           << " x that of the homogeneous T (12I/T**3 and MID2's E over MID1's); membrane, "
+              "transverse shear and mass keep T";
+      m_notes.push_back(note.str());
     }
     if (card->blank(5)) {
       m_notes.push_back(card->where() +

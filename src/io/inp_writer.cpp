@@ -262,6 +262,12 @@ class InpWriter {
   // --- shells ------------------------------------------------------------------------------------
   void write_shells() {
     for (const ShellProperty& shell : m_model.shells) {
+      CARBODY_REQUIRE(shell.section.bending_ratio == 1.0,
+                      "export: shell group "
+                          << shell.group_name << " has a bending stiffness "
+                          << shell.section.bending_ratio
+                          << " x that of its thickness (12I/T**3): CalculiX's "
+                             "*SHELL SECTION has no such factor (not exportable)");
       const PhysicalGroup& group = m_model.mesh.groups()[shell.group];
       std::vector<int> quads, triangles;
       for (int c : group.cells) {

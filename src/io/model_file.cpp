@@ -208,7 +208,8 @@ void read_shells(const Reader& reader, const YAML::Node& root,
                  const std::map<std::string, Material>& materials, Model& model) {
   for (const auto& entry : root["shells"]) {
     const std::string what = "shells entry at " + reader.where(entry);
-    reader.check_keys(entry, what, {"group", "material", "thickness", "offset", "membrane"});
+    reader.check_keys(entry, what,
+                      {"group", "material", "thickness", "offset", "membrane", "bending_ratio"});
     ShellProperty shell;
     shell.group = group_index(model, reader, reader.required(entry, "group", what), what);
     shell.group_name = model.mesh.groups()[shell.group].name;
@@ -216,6 +217,8 @@ void read_shells(const Reader& reader, const YAML::Node& root,
     shell.section.thickness = reader.required_number(entry, "thickness", what);
     shell.section.offset = reader.number(entry, "offset", what, 0.0);
     shell.section.membrane_only = reader.flag(entry, "membrane", what, false);
+    shell.section.bending_ratio =
+        reader.number(entry, "bending_ratio", what, 1.0, Quantity::BendingRatio);
     model.shells.push_back(shell);
   }
 }

@@ -84,6 +84,7 @@ void check_shells(const Model& model, std::vector<std::string>& problems) {
                    problems);
     check(what, Quantity::Thickness, shell.section.thickness, problems);
     check(what, Quantity::ShellOffset, shell.section.offset, problems);
+    check(what, Quantity::BendingRatio, shell.section.bending_ratio, problems);
     if (shell.section.membrane_only && shell.section.offset != 0.0) {
       std::ostringstream message;
       message << what << ": offset " << shell.section.offset

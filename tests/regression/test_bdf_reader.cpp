@@ -1316,3 +1316,54 @@ TEST(BdfReader, QuadraticAndDrillingShellCardsAreCarbodysFacets) {
   expect_same_hz(bdf_plate_hz("plate_ctria6", tria6.str(), all),
                  bdf_plate_hz("plate_ctria3", tria3.str(), all), "CTRIA6");
 }
+
+// PSHELL's 12I/T**3 and a MID2 stiffer than MID1 scale the bending stiffness (before: an input
+// error for both). On a flat plate of DKT triangles (Kirchhoff: no transverse shear) with
+// Nastran's lumped translational mass, the bending modes depend on D and ρT only, so T = 10 mm
+// with 12I/T**3 = 8 (or with MID2's E = 8 E₁) is the plate T = 20 mm with half the density:
+// the same frequencies to roundoff.
+TEST(BdfReader, PshellBendingRatioAndStifferMid2ScaleTheBendingStiffness) {
+  const auto plate_hz = [](const std::string& name, const std::string& properties) {
+    std::ostringstream deck;
+    deck << "SOL 103\nCEND\nSPC = 1\nMETHOD = 1\nBEGIN BULK\nEIGRL,1,,,5\n"
+         << properties << "SPC1,1,123456,1,6,11,16,21\n";
+    for (int id = 1; id <= 25; ++id)
+      deck << "GRID," << id << ",," << ((id - 1) % 5) / 4.0 << "," << ((id - 1) / 5) / 4.0
+           << ",0.\n";
+    for (int j = 0, e = 1; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        const int a = plate_grid(i, j), b = plate_grid(i + 1, j), c = plate_grid(i + 1, j + 1),
+                  d = plate_grid(i, j + 1);
+        deck << "CTRIA3," << e++ << ",1," << a << "," << b << "," << c << "\n";
+        deck << "CTRIA3," << e++ << ",1," << a << "," << c << "," << d << "\n";
+      }
+    const Model model = read_deck(name, deck.str());
+    const SolveOutcome outcome = solve_model(model, false);
+    EXPECT_EQ(outcome.status, SolveStatus::Ok) << outcome.message;
+    std::vector<double> f;
+    for (int i = 0; i < outcome.modal.omega2.size(); ++i)
+      f.push_back(frequency_hz(outcome.modal.omega2(i)));
+    return std::make_pair(model, f);
+  };
+  const auto [thick, reference] =
+      plate_hz("pshell_thick", "MAT1,1,2.1+11,,.3,3925.\nPSHELL,1,1,.02,1\n");
+  ASSERT_EQ(reference.size(), 5u);
+  const auto [ratio, f_ratio] =
+      plate_hz("pshell_ratio", "MAT1,1,2.1+11,,.3,7850.\nPSHELL,1,1,.01,1,8.\n");
+  EXPECT_DOUBLE_EQ(ratio.shells[0].section.bending_ratio, 8.0);
+  expect_same_hz(f_ratio, reference, "12I/T**3 = 8");
+  const auto [mid2, f_mid2] = plate_hz(
+      "pshell_mid2", "MAT1,1,2.1+11,,.3,7850.\nMAT1,2,1.68+12,,.3,7850.\nPSHELL,1,1,.01,2\n");
+  EXPECT_DOUBLE_EQ(mid2.shells[0].section.bending_ratio, 8.0);
+  expect_same_hz(f_mid2, reference, "MID2 with 8 E");
+  // CalculiX's *SHELL SECTION has no such factor: the export refuses rather than drop it.
+  std::ostringstream out;
+  try {
+    write_inp(ratio, out, {});
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has a bending stiffness 8 x that of its thickness"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -22,10 +22,11 @@ inline Mat3 membrane_rigidity(const ShellSection& section) {
   return section.thickness * plane_stress_matrix(section.material);
 }
 
-/// Bending rigidity D_b = h³/12·C [N·m] (moments from curvatures [κxx, κyy, 2κxy]).
+/// Bending rigidity D_b = r·h³/12·C [N·m] (moments from curvatures [κxx, κyy, 2κxy]), r the
+/// section's bending_ratio (12I/h³; 1 for a homogeneous plate).
 inline Mat3 bending_rigidity(const ShellSection& section) {
   const double h = section.thickness;
-  return (h * h * h / 12.0) * plane_stress_matrix(section.material);
+  return (section.bending_ratio * h * h * h / 12.0) * plane_stress_matrix(section.material);
 }
 
 /// Transverse-shear rigidity κ·G·h [N/m] (shear forces from [γxz, γyz]), isotropic.

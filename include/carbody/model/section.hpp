@@ -21,6 +21,10 @@ struct ShellSection {
   IsotropicMaterial material;  ///< E [Pa], ν [-], ρ [kg/m³]
   double thickness = 0.0;      ///< h [m], > 0
   double offset = 0.0;         ///< mid-surface offset e along the element normal [m]
+  /// Bending stiffness over that of the homogeneous plate of thickness h, 12I/h³ (Nastran
+  /// PSHELL's 12I/T**3 and MID2's E over MID1's): D_b = bending_ratio · h³/12 · C, as for a
+  /// sandwich or corrugated panel smeared into a plate; membrane, shear and mass keep h.
+  double bending_ratio = 1.0;
   /// In-plane action only (Nastran PSHELL with MID1 and no MID2, CalculiX *MEMBRANE SECTION):
   /// membrane stiffness and translational mass, no bending, transverse shear or drilling
   /// stiffness, no offset (elements/shell_membrane.hpp).
