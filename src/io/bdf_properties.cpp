@@ -120,9 +120,11 @@ void BdfBuilder::read_properties() {
       m_notes.push_back(note.str());
     }
     if (card->blank(5)) {
+      // No MID3: Nastran's plate has no transverse-shear flexibility, and neither has carbody's.
+      p.transverse_shear = false;
       m_notes.push_back(card->where() +
-                        ": MID3 blank (Nastran: no transverse-shear flexibility); carbody's "
-                        "Reissner-Mindlin shells keep it (negligible for thin shells)");
+                        ": MID3 blank: no transverse-shear flexibility (Kirchhoff plate), as "
+                        "Nastran's");
     }
     if (!card->blank(6) && std::abs(card->real(6, "TS/T") - 5.0 / 6.0) > 1e-3) {
       m_notes.push_back(card->where() + ": TS/T = " + card->text(6) +

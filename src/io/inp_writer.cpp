@@ -268,6 +268,10 @@ class InpWriter {
                           << shell.section.bending_ratio
                           << " x that of its thickness (12I/T**3): CalculiX's "
                              "*SHELL SECTION has no such factor (not exportable)");
+      if (!shell.section.transverse_shear && !shell.section.membrane_only)
+        m_notes.push_back("shell group " + shell.group_name +
+                          ": a Kirchhoff plate (no transverse-shear flexibility) written as "
+                          "CalculiX's shell, which has it (negligible for thin shells)");
       const PhysicalGroup& group = m_model.mesh.groups()[shell.group];
       std::vector<int> quads, triangles;
       for (int c : group.cells) {

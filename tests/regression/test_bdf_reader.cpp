@@ -1351,7 +1351,11 @@ TEST(BdfReader, PshellBendingRatioAndStifferMid2ScaleTheBendingStiffness) {
   const auto [ratio, f_ratio] =
       plate_hz("pshell_ratio", "MAT1,1,2.1+11,,.3,7850.\nPSHELL,1,1,.01,1,8.\n");
   EXPECT_DOUBLE_EQ(ratio.shells[0].section.bending_ratio, 8.0);
+  EXPECT_FALSE(ratio.shells[0].section.transverse_shear);  // no MID3: a Kirchhoff plate
   expect_same_hz(f_ratio, reference, "12I/T**3 = 8");
+  EXPECT_TRUE(plate_hz("pshell_mid3", "MAT1,1,2.1+11,,.3,7850.\nPSHELL,1,1,.01,1,,1\n")
+                  .first.shells[0]
+                  .section.transverse_shear);
   const auto [mid2, f_mid2] = plate_hz(
       "pshell_mid2", "MAT1,1,2.1+11,,.3,7850.\nMAT1,2,1.68+12,,.3,7850.\nPSHELL,1,1,.01,2\n");
   EXPECT_DOUBLE_EQ(mid2.shells[0].section.bending_ratio, 8.0);

@@ -20,10 +20,12 @@
 ///    + PSHELL + MAT1: one mesh group per (PID, thickness, ZOFFS), named
 ///    PSHELL_<pid> (variants PSHELL_<pid>_2, ...); ZOFFS → ShellSection::offset; PSHELL NSM
 ///    folded into ρ; 12I/T**3 times MID2's E over MID1's → ShellSection::bending_ratio (MID2
-///    with another ν is an InputError). A PSHELL with MID1 and no MID2 is a membrane
-///    (ShellSection::membrane_only, elements/shell_membrane.hpp: no bending, transverse shear or
-///    drilling stiffness, as Nastran's; ZOFFS on it is an InputError, as Nastran requires MID1 and
-///    MID2 for an offset); a PSHELL without MID1 (bending only) is an InputError.
+///    with another ν is an InputError); no MID3 → ShellSection::transverse_shear = false (a
+///    Kirchhoff plate, as Nastran's); TS/T is noted and not used (carbody's κ is 5/6). A PSHELL
+///    with MID1 and no MID2 is a membrane (ShellSection::membrane_only,
+///    elements/shell_membrane.hpp: no bending, transverse shear or drilling stiffness, as
+///    Nastran's; ZOFFS on it is an InputError, as Nastran requires MID1 and MID2 for an offset); a
+///    PSHELL without MID1 (bending only) is an InputError.
 ///  - CBAR, CBEAM (v vector or G0, OFFT, BAROR/BEAMOR defaults, offsets WA/WB, pin flags PA/PB;
 ///    a CBAR's field 9 may hold the original NASTRAN's flag F, 1 vector / 2 G0, read as GGG) +
 ///    PBAR, PBARL, PBEAM, PBEAML (ROD, TUBE, BAR, BOX, I, T, L, CHAN; deck_common.hpp): one group

@@ -25,6 +25,10 @@ struct ShellSection {
   /// PSHELL's 12I/T**3 and MID2's E over MID1's): D_b = bending_ratio · h³/12 · C, as for a
   /// sandwich or corrugated panel smeared into a plate; membrane, shear and mass keep h.
   double bending_ratio = 1.0;
+  /// false: no transverse-shear flexibility, a Kirchhoff plate (Nastran PSHELL without MID3):
+  /// the quad's Kirchhoff–Mindlin edge factor φ_k is 0, i.e. the DKQ element (shell_mitc4.hpp);
+  /// the triangle (DKT) is Kirchhoff either way.
+  bool transverse_shear = true;
   /// In-plane action only (Nastran PSHELL with MID1 and no MID2, CalculiX *MEMBRANE SECTION):
   /// membrane stiffness and translational mass, no bending, transverse shear or drilling
   /// stiffness, no offset (elements/shell_membrane.hpp).

@@ -507,6 +507,28 @@ TEST(ShellMitc4, CantileverStripIsNodallyExactOnTwoElements) {
   }
 }
 
+TEST(ShellMitc4, BendingRatioAndKirchhoffSectionKeepTheStripNodallyExact) {
+  // The exact strip above with the two section factors: bending ratio r (12I/h³) scales only the
+  // bending term, δ = PL³/(3 r EI) + PL/(κGbh); without transverse-shear flexibility (a Nastran
+  // PSHELL without MID3) the element is DKQ and the strip the exact Euler–Bernoulli beam,
+  // δ = PL³/(3EI), even at h/L = 0.2, where the shear term is 15 % of the Timoshenko deflection.
+  const double length = 1.0, width = 0.1, force = 1.0;
+  for (double thickness : {0.2, 0.01}) {
+    ShellSection section = section_of(thickness, 0.0);
+    const double E = section.material.E, G = section.material.shear_modulus();
+    const double inertia = width * std::pow(thickness, 3) / 12.0;
+    const double bending = force * std::pow(length, 3) / (3.0 * E * inertia);
+    const double shear = force * length / (kShellShearCorrection * G * width * thickness);
+    section.bending_ratio = 6.5;
+    double tip = cantilever_tip_deflection(strip_mesh(2, 1, length, width, section), 2, 1, force);
+    EXPECT_NEAR(tip / (bending / 6.5 + shear), 1.0, 1e-8) << "h/L = " << thickness;
+    section.bending_ratio = 1.0;
+    section.transverse_shear = false;
+    tip = cantilever_tip_deflection(strip_mesh(2, 1, length, width, section), 2, 1, force);
+    EXPECT_NEAR(tip / bending, 1.0, 1e-8) << "h/L = " << thickness;
+  }
+}
+
 TEST(ShellMitc4, DistortedThinCantileverStaysAccurate) {
   // The strip of ThinCantileverStripHasNoShearLocking at h/L = 1/1000 with trapezoidal elements:
   // interior edge nodes moved ±0.4 element lengths along x (opposite on the two edges).
