@@ -174,6 +174,13 @@ ModalRequest finite_roots(const ModalRequest& request, int n_equations, int n_fl
   return capped;
 }
 
+/// Prints (when `log`) the warnings added to `outcome` from index `first` on.
+void print_warnings_from(const SolveOutcome& outcome, std::size_t first, bool log) {
+  if (!log) return;
+  for (std::size_t k = first; k < outcome.warnings.size(); ++k)
+    std::cerr << "carbody: warning: " << outcome.warnings[k] << "\n";
+}
+
 /// Assembly, eigensolve and post-processing on one process.
 void solve_serial(const Model& model, const DofMap& dofs, bool verbose, Stopwatch& clock,
                   SolveOutcome& outcome) {
@@ -203,10 +210,7 @@ void solve_serial(const Model& model, const DofMap& dofs, bool verbose, Stopwatc
                                              system.n_mass_floor_dofs, outcome.warnings),
                                 options);
   }
-  if (verbose) {
-    for (std::size_t k = warnings_before; k < outcome.warnings.size(); ++k)
-      std::cerr << "carbody: warning: " << outcome.warnings[k] << "\n";
-  }
+  print_warnings_from(outcome, warnings_before, verbose);
   add_solver_timings(outcome);
   clock.lap();
   post_process(model, dofs, LowerTriangleOperator(system.K), LowerTriangleOperator(system.M),
@@ -246,10 +250,7 @@ void solve_distributed(const Model& model, const DofMap& dofs, bool verbose,
                                           finite_roots(model.analysis.request, dofs.n_equations(),
                                                        system.n_mass_floor_dofs, outcome.warnings),
                                           options);
-  if (log) {
-    for (std::size_t k = warnings_before; k < outcome.warnings.size(); ++k)
-      std::cerr << "carbody: warning: " << outcome.warnings[k] << "\n";
-  }
+  print_warnings_from(outcome, warnings_before, log);
   add_solver_timings(outcome);
   clock.lap();
   post_process(model, dofs, DistributedOperator(system.pencil.K, partition.original_equation),
@@ -345,7 +346,7 @@ SolveOutcome solve_model(const Model& model, bool verbose, Backend backend,
     std::cerr << "carbody: " << model.mesh.n_nodes() << " nodes, " << dofs.n_equations()
               << " equations (" << dofs.n_fixed() << " fixed, " << dofs.n_dependent()
               << " dependent, " << dofs.n_inactive() << " inactive DOFs removed)\n";
-    for (const auto& w : outcome.warnings) std::cerr << "carbody: warning: " << w << "\n";
+    print_warnings_from(outcome, 0, true);
     std::cerr << "carbody: assembling K and M\n";
   }
   CARBODY_REQUIRE(backend != Backend::Slepc || !model.analysis.static_reduction.active(),

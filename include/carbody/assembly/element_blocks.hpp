@@ -63,14 +63,15 @@ struct ShellBlock {
   static void for_each(const Model& model, Visit&& visit) {
     for (const auto& shell : model.shells) {
       const auto properties = [&]() -> const ShellSection& { return shell.section; };
-      for (int c : model.mesh.groups()[shell.group].cells) {
-        if (shell.section.membrane_only)
-          detail::visit_cell(MembraneKernels{}, model.mesh.cell(c), properties, visit, "membrane",
+      const auto visit_group = [&](auto kernels, const char* block) {
+        for (int c : model.mesh.groups()[shell.group].cells)
+          detail::visit_cell(kernels, model.mesh.cell(c), properties, visit, block,
                              shell.group_name);
-        else
-          detail::visit_cell(BendingKernels{}, model.mesh.cell(c), properties, visit, "shell",
-                             shell.group_name);
-      }
+      };
+      if (shell.section.membrane_only)
+        visit_group(MembraneKernels{}, "membrane");
+      else
+        visit_group(BendingKernels{}, "shell");
     }
   }
 };
